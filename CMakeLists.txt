@@ -1,0 +1,106 @@
+cmake_minimum_required(VERSION 3.25)
+project(clm VERSION 0.1.0 LANGUAGES CXX)
+
+# clm: exact planner and verifier for mapping ahead of a moving vehicle.
+# Layers, and the only direction their dependencies point:
+#   geometry -> planner -> proofs -> app
+
+option(CLM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CLM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(CLM_CGAL_CHECKS "Keep CGAL's own assertions (slow; for debugging exact-geometry misuse)" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(CLM_CCACHE ccache)
+if(CLM_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CLM_CCACHE})
+endif()
+
+find_package(CGAL REQUIRED)
+find_package(Boost REQUIRED COMPONENTS program_options)
+find_package(nlohmann_json REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
+find_library(CLM_MPFI_LIBRARY mpfi REQUIRED)
+find_library(CLM_MPFR_LIBRARY mpfr REQUIRED)
+find_path(CLM_MPFI_INCLUDE mpfi.h REQUIRED)
+
+add_library(clm_warnings INTERFACE)
+target_compile_options(clm_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+# --- geometry: exact numbers, paths, exact regions -------------------------
+add_library(clm_geometry
+  geometry/rational.cpp
+  geometry/interval.cpp
+  geometry/rotation.cpp
+  geometry/path.cpp
+  geometry/region.cpp
+  geometry/corridor.cpp
+  geometry/random_path.cpp
+)
+target_include_directories(clm_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CLM_MPFI_INCLUDE})
+target_link_libraries(clm_geometry
+  PUBLIC ${CLM_MPFI_LIBRARY} ${CLM_MPFR_LIBRARY} PkgConfig::GMP
+  PRIVATE CGAL::CGAL clm_warnings)
+if(NOT CLM_CGAL_CHECKS)
+  # CGAL re-validates arrangements after each operation unless NDEBUG is set.
+  set_source_files_properties(geometry/region.cpp PROPERTIES COMPILE_DEFINITIONS "NDEBUG;CGAL_NDEBUG")
+endif()
+
+# --- proofs: lemma and theorem checks, verifiers ---------------------------
+add_library(clm_proofs
+  proofs/area_lemma.cpp
+)
+target_include_directories(clm_proofs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(clm_proofs PUBLIC clm_geometry PRIVATE clm_warnings)
+
+# --- app/io: JSON and text I/O, kept out of the exact core ------------------
+add_library(clm_io
+  app/io/json_document.cpp
+  app/io/number_text.cpp
+  app/io/path_reader.cpp
+  app/io/scenario_reader.cpp
+  app/io/report_json.cpp
+)
+target_include_directories(clm_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(clm_io PUBLIC clm_geometry nlohmann_json::nlohmann_json PRIVATE clm_warnings)
+
+# --- app: the clm program ---------------------------------------------------
+add_executable(clm
+  app/main.cpp
+  app/command_line.cpp
+  app/command_lemma.cpp
+)
+target_link_libraries(clm PRIVATE clm_io clm_proofs Boost::program_options clm_warnings)
+
+if(CLM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_executable(clm_tests
+    tests/test_data.cpp
+    tests/geometry/rational_test.cpp
+    tests/geometry/rotation_test.cpp
+    tests/geometry/path_test.cpp
+    tests/geometry/corridor_test.cpp
+    tests/app/bad_input_test.cpp
+  )
+  target_compile_definitions(clm_tests PRIVATE
+    CLM_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    CLM_EXECUTABLE="$<TARGET_FILE:clm>")
+  target_include_directories(clm_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  target_link_libraries(clm_tests PRIVATE clm_io clm_proofs GTest::gtest_main clm_warnings)
+  add_dependencies(clm_tests clm)
+  gtest_discover_tests(clm_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+if(CLM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_corridor benchmarks/bench_corridor.cpp)
+  target_link_libraries(bench_corridor PRIVATE clm_geometry benchmark::benchmark clm_warnings)
+endif()

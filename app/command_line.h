@@ -1,0 +1,42 @@
+#pragma once
+/// \file A subcommand's command line (Boost.Program_options): named options
+/// as exact text, flags, positional arguments, scenario-field overrides.
+
+#include "app/io/scenario_reader.h"
+
+#include <boost/program_options.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace clm::app {
+
+class CommandLine {
+ public:
+  CommandLine(std::string usage, std::vector<std::string> args);
+  /// An option taking one value, kept as text (numbers are parsed exactly later).
+  void add_option(const std::string& name, const std::string& help);
+  void add_flag(const std::string& name, const std::string& help);
+  /// One flag per scenario field (`--v-uav`, `--horizon`, ...), SPEC 8.
+  void add_scenario_overrides();
+  /// Parses; InputError unless between `min_positional` and `max_positional`
+  /// positional arguments are given.
+  void parse(std::size_t min_positional, std::size_t max_positional = 1);
+
+  const std::vector<std::string>& positionals() const { return positionals_; }
+  const std::string& positional(std::size_t i) const { return positionals_.at(i); }
+  std::optional<std::string> option(const std::string& name) const;
+  bool flag(const std::string& name) const;
+  ScenarioOverrides overrides() const;
+
+ private:
+  std::string usage_;
+  std::vector<std::string> args_;
+  boost::program_options::options_description options_;
+  boost::program_options::variables_map values_;
+  std::vector<std::string> positionals_;
+  std::vector<std::string> override_fields_;
+};
+
+}  // namespace clm::app

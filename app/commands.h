@@ -1,0 +1,15 @@
+#pragma once
+/// \file The subcommands of the `clm` program (SPEC 8). Each takes its
+/// arguments after the command name, writes its report to `out`, and throws
+/// InputError (or a program_options error) on bad input.
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace clm::app {
+
+/// `clm lemma PATH --w W [--json]`: the area lemma (paper, Lemma 2).
+int run_lemma(const std::vector<std::string>& args, std::ostream& out);
+
+}  // namespace clm::app

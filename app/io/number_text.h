@@ -1,0 +1,22 @@
+#pragma once
+/// \file Text to exact rationals: the one place where input text becomes
+/// numbers (SPEC 1, STYLE).
+
+#include "geometry/rational.h"
+
+#include <string>
+#include <string_view>
+
+namespace clm {
+
+/// Longest number text accepted, and the largest decimal exponent: a literal
+/// such as 1e999999999 would otherwise take unbounded memory.
+inline constexpr std::size_t kMaxNumberChars = 400;
+inline constexpr long kMaxDecimalExponent = 400;
+
+/// Parses a JSON number literal (`-12.5e-3`) or a rational `"p/q"` (also a
+/// plain decimal in a string) exactly. Throws InputError(field, ...) on
+/// malformed or overlong text.
+Rational parse_rational_text(std::string_view text, const std::string& field);
+
+}  // namespace clm

@@ -1,0 +1,23 @@
+#pragma once
+/// \file Report values as JSON (SPEC 9): enclosures and exact numbers.
+
+#include "geometry/interval.h"
+#include "geometry/path.h"
+
+#include <nlohmann/json.hpp>
+
+namespace clm {
+
+/// {"lo": "decimal", "hi": "decimal", "approx": number}, rounded outward.
+nlohmann::json interval_json(const Interval& x);
+/// An exact rational as a string ("p/q" or a terminating decimal).
+nlohmann::json exact_json(const Rational& q);
+/// An exact point as ["x", "y"].
+nlohmann::json point_json(const Point2& p);
+/// The "path" part of the report: length, piece count, least radius, and
+/// the angle each snapped arc actually uses.
+nlohmann::json path_report_json(const Path& path);
+/// Human-readable "[lo, hi]" of an enclosure.
+std::string interval_text(const Interval& x);
+
+}  // namespace clm

@@ -1,0 +1,111 @@
+#include "app/io/scenario_reader.h"
+
+#include "app/io/number_text.h"
+#include "app/io/path_reader.h"
+#include "geometry/input_error.h"
+
+namespace clm {
+
+namespace {
+
+/// One scalar field: from its flag when overridden, else from the JSON.
+class FieldSource {
+ public:
+  FieldSource(ObjectReader& reader, const ScenarioOverrides& overrides) : reader_(reader), overrides_(overrides) {}
+
+  /// The field's text and the name to report errors under; nullopt if absent.
+  std::optional<std::pair<JsonValue, std::string>> get(const std::string& name) {
+    const JsonValue* json = reader_.optional(name);
+    if (const auto it = overrides_.find(name); it != overrides_.end()) {
+      JsonValue v;
+      v.kind = JsonValue::Kind::string;
+      v.text = it->second;
+      return std::make_pair(v, override_flag(name));
+    }
+    if (json == nullptr) return std::nullopt;
+    return std::make_pair(*json, reader_.field_of(name));
+  }
+
+  Rational rational(const std::string& name, std::optional<Rational> fallback) {
+    const auto v = get(name);
+    if (!v) {
+      if (!fallback) throw InputError(reader_.field_of(name), "required field is missing");
+      return *fallback;
+    }
+    return read_rational(v->first, v->second);
+  }
+
+ private:
+  ObjectReader& reader_;
+  const ScenarioOverrides& overrides_;
+};
+
+void require_positive(const Rational& x, const std::string& field) {
+  if (x <= 0) throw InputError(field, "must be > 0");
+}
+
+std::string field_name(FieldSource& source, const std::string& name) {
+  const auto v = source.get(name);
+  return v ? v->second : name;
+}
+
+}  // namespace
+
+std::string override_flag(const std::string& field) {
+  std::string flag = "--" + field;
+  for (auto& c : flag) {
+    if (c == '_') c = '-';
+  }
+  return flag;
+}
+
+Scenario read_scenario(const JsonValue& value, const ScenarioOverrides& overrides) {
+  ObjectReader reader(value, "");
+  FieldSource source(reader, overrides);
+  const Rational w = source.rational("w", std::nullopt);
+  require_positive(w, field_name(source, "w"));
+  const Rational f = source.rational("f", std::nullopt);
+  require_positive(f, field_name(source, "f"));
+  if (f >= w) throw InputError(field_name(source, "f"), "footprint f must be below the corridor width w (f >= w is the paper's trivial case)");
+  const Rational v_gv = source.rational("v_gv", std::nullopt);
+  require_positive(v_gv, field_name(source, "v_gv"));
+  const Rational v_uav = source.rational("v_uav", std::nullopt);
+  require_positive(v_uav, field_name(source, "v_uav"));
+  const Rational d_map = source.rational("d_map", Rational(0));
+  if (d_map < 0) throw InputError(field_name(source, "d_map"), "must be >= 0");
+
+  std::optional<Rational> horizon;
+  if (const auto h = source.get("horizon"); h && h->first.text != "full") {
+    horizon = read_rational(h->first, h->second);
+    require_positive(*horizon, h->second);
+  }
+  std::string name;
+  if (const auto n = source.get("name")) name = read_string(n->first, n->second);
+  std::string planner = "clm";
+  if (const auto p = source.get("planner")) planner = read_string(p->first, p->second);
+  Side side = Side::right;
+  if (const auto s = source.get("start_side")) {
+    const std::string text = read_string(s->first, s->second);
+    if (text == "left") {
+      side = Side::left;
+    } else if (text != "right") {
+      throw InputError(s->second, "must be \"left\" or \"right\"");
+    }
+  }
+  const JsonValue& path_json = reader.required("path");
+  reader.reject_unknown();
+  for (const auto& [field, text] : overrides) {
+    static const std::set<std::string> known = {"name", "w", "f", "v_gv", "v_uav", "d_map", "horizon", "planner", "start_side"};
+    if (!known.count(field)) throw InputError(override_flag(field), "not a scenario field");
+  }
+  Path path = read_path(path_json, "path", w);
+  return Scenario{name, std::move(path), w, f, v_gv, v_uav, d_map, horizon, planner, side};
+}
+
+Scenario read_scenario_file(const std::filesystem::path& file, const ScenarioOverrides& overrides) {
+  Scenario out = read_scenario(read_json_file(file), overrides);
+  if (out.name.empty()) out.name = file.stem().string();
+  return out;
+}
+
+}  // namespace clm

@@ -1,0 +1,50 @@
+/// \file The `clm` program: dispatch to a subcommand, and turn bad input into
+/// one stderr line and exit status 2 (SPEC 8).
+
+#include "app/commands.h"
+#include "geometry/input_error.h"
+
+#include <boost/program_options/errors.hpp>
+
+#include <iostream>
+#include <sstream>
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: clm <command> [arguments]\n"
+    "commands:\n"
+    "  lemma PATH --w W [--json]   area lemma check of a path (or scenario) file\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+    (argc < 2 ? std::cerr : std::cout) << kUsage;
+    return argc < 2 ? 2 : 0;
+  }
+  const std::string command = argv[1];
+  const std::vector<std::string> args(argv + 2, argv + argc);
+  // The report is built in memory and printed only when the command has
+  // succeeded, so bad input never leaves half a report on stdout.
+  std::ostringstream out;
+  try {
+    int status = 2;
+    if (command == "lemma") {
+      status = clm::app::run_lemma(args, out);
+    } else {
+      throw clm::InputError("command", "unknown command '" + command + "' (try clm --help)");
+    }
+    std::cout << out.str();
+    return status;
+  } catch (const clm::InputError& e) {
+    std::cerr << "clm: error: " << e.what() << "\n";
+    return 2;
+  } catch (const boost::program_options::error& e) {
+    std::cerr << "clm: error: command line: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "clm: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

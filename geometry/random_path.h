@@ -1,0 +1,17 @@
+#pragma once
+/// \file Seeded random paths in the paper's set P (curvature bound R >= w/2),
+/// for tests and benchmarks.
+
+#include "geometry/path.h"
+
+#include <cstdint>
+
+namespace clm {
+
+/// A random G1 path of `pieces` pieces, alternating lines and arcs at random,
+/// radii in [w/2, 5w/2], turns of up to 90 deg, the heading kept within
+/// 80 deg of the start heading so the path makes steady progress. Every
+/// number is a small rational. The same seed gives the same path.
+Path random_path_in_p(std::uint64_t seed, std::size_t pieces, const Rational& w);
+
+}  // namespace clm

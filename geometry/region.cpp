@@ -1,0 +1,176 @@
+#include "geometry/region.h"
+
+#include "geometry/kernel.h"
+
+#include <CGAL/Boolean_set_operations_2/Gps_polygon_validation.h>
+
+#include <iterator>
+#include <stdexcept>
+
+namespace clm {
+
+using namespace exact;
+
+struct Region::Impl {
+  PolygonSet set;
+};
+
+namespace {
+
+const Traits& traits() {
+  static const Traits instance;
+  return instance;
+}
+
+Rational exact_value(const FT& x) { return to_rational(x); }
+
+/// Appends the x-monotone pieces of `curve` (CGAL_NOTES pitfall 8).
+void append_x_monotone(const Curve& curve, Polygon& polygon) {
+  using Result = boost::variant<OneRootPoint, XCurve>;
+  std::vector<Result> parts;
+  traits().make_x_monotone_2_object()(curve, std::back_inserter(parts));
+  for (const auto& part : parts) {
+    const auto* xcurve = boost::get<XCurve>(&part);
+    if (xcurve == nullptr) throw std::invalid_argument("Region: degenerate (point-like) boundary curve");
+    polygon.push_back(*xcurve);
+  }
+}
+
+Curve edge_curve(const Point2& from, const LoopEdge& edge) {
+  if (from == edge.to) throw std::invalid_argument("Region: zero-length boundary edge");
+  if (!edge.center) return Curve(to_kernel(from), to_kernel(edge.to));
+  const Rational r2 = squared_length(from - *edge.center);
+  if (r2 != squared_length(edge.to - *edge.center)) throw std::invalid_argument("Region: arc end is off its circle");
+  const Circle circle(to_kernel(*edge.center), to_ft(r2), edge.ccw ? CGAL::COUNTERCLOCKWISE : CGAL::CLOCKWISE);
+  return Curve(circle, to_one_root(from), to_one_root(edge.to));
+}
+
+/// a0 + a1 sqrt(root), certified.
+Interval certified(const OneRootNumber& x) {
+  Interval out(exact_value(x.a0()));
+  if (x.is_extended()) out += Interval(exact_value(x.a1())) * sqrt(Interval(exact_value(x.root())));
+  return out;
+}
+
+bool is_rational(const OneRootPoint& p) { return !p.x().is_extended() && !p.y().is_extended(); }
+Point2 rational_point(const OneRootPoint& p) { return {exact_value(p.x().a0()), exact_value(p.y().a0())}; }
+
+/// Green's theorem: the integral of (x dy - y dx) / 2 along one curve.
+/// A segment gives (x_s y_t - x_t y_s) / 2; an arc about c with squared
+/// radius r2 and signed angle theta adds r2 theta / 2 - cross(s - c, t - c) / 2
+/// to its chord's term (chord plus circular segment).
+void add_green_term(const XCurve& curve, CertifiedArea& area) {
+  const OneRootPoint& s = curve.source();
+  const OneRootPoint& t = curve.target();
+  const bool rational_ends = is_rational(s) && is_rational(t);
+  if (rational_ends) {
+    area.exact += cross(rational_point(s), rational_point(t)) / 2;
+  } else {
+    area.rest += (certified(s.x()) * certified(t.y()) - certified(t.x()) * certified(s.y())) / Interval(Rational(2));
+  }
+  if (curve.is_linear()) return;
+  const Circle circle = curve.supporting_circle();
+  const Rational cx = exact_value(circle.center().x());
+  const Rational cy = exact_value(circle.center().y());
+  const Rational r2 = exact_value(circle.squared_radius());
+  const Interval ux = certified(s.x()) - Interval(cx), uy = certified(s.y()) - Interval(cy);
+  const Interval vx = certified(t.x()) - Interval(cx), vy = certified(t.y()) - Interval(cy);
+  if (rational_ends) {
+    const Point2 c{cx, cy};
+    area.exact -= cross(rational_point(s) - c, rational_point(t) - c) / 2;
+  } else {
+    area.rest -= (ux * vy - uy * vx) / Interval(Rational(2));
+  }
+  // An x-monotone arc spans at most half a turn, so its unsigned angle is
+  // 2 atan2(|v - u|, |v + u|), free of atan2's branch cut.
+  const Interval dx = vx - ux, dy = vy - uy, sx = vx + ux, sy = vy + uy;
+  const Interval angle = Interval(Rational(2)) * atan2(sqrt(dx * dx + dy * dy), sqrt(sx * sx + sy * sy));
+  const Interval half_r2(r2 / 2);
+  if (curve.orientation() == CGAL::COUNTERCLOCKWISE) {
+    area.rest += half_r2 * angle;
+  } else {
+    area.rest -= half_r2 * angle;
+  }
+}
+
+void add_boundary(const Polygon& polygon, CertifiedArea& area) {
+  for (auto it = polygon.curves_begin(); it != polygon.curves_end(); ++it) add_green_term(*it, area);
+}
+
+std::vector<PolygonWithHoles> polygons_of(const PolygonSet& set) {
+  std::vector<PolygonWithHoles> out;
+  set.polygons_with_holes(std::back_inserter(out));
+  return out;
+}
+
+}  // namespace
+
+Region::Region() : impl_(std::make_unique<Impl>()) {}
+Region::Region(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Region::Region(const Region& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
+Region::Region(Region&& other) noexcept = default;
+Region& Region::operator=(const Region& other) {
+  if (this != &other) impl_ = std::make_unique<Impl>(*other.impl_);
+  return *this;
+}
+Region& Region::operator=(Region&& other) noexcept = default;
+Region::~Region() = default;
+
+Region Region::from_loop(const Loop& loop) {
+  if (loop.edges.empty() || loop.edges.back().to != loop.start) throw std::invalid_argument("Region: loop is not closed");
+  Polygon polygon;
+  Point2 from = loop.start;
+  for (const auto& edge : loop.edges) {
+    append_x_monotone(edge_curve(from, edge), polygon);
+    from = edge.to;
+  }
+  // CGAL accepts clockwise or self-crossing input silently (pitfalls 4, 5).
+  if (!CGAL::is_valid_polygon(polygon, traits())) throw std::invalid_argument("Region: loop is not a simple polygon");
+  CertifiedArea area;
+  add_boundary(polygon, area);
+  if (!area.value().is_certainly_positive()) throw std::invalid_argument("Region: loop is not counter-clockwise");
+  auto impl = std::make_unique<Impl>();
+  impl->set.insert(polygon);
+  return Region(std::move(impl));
+}
+
+Region Region::join_all(const std::vector<Region>& parts) {
+  std::vector<PolygonWithHoles> polygons;
+  for (const auto& part : parts) part.impl_->set.polygons_with_holes(std::back_inserter(polygons));
+  auto impl = std::make_unique<Impl>();
+  if (!polygons.empty()) impl->set.join(polygons.begin(), polygons.end());
+  return Region(std::move(impl));
+}
+
+Region Region::joined(const Region& other) const {
+  auto impl = std::make_unique<Impl>(*impl_);
+  impl->set.join(other.impl_->set);
+  return Region(std::move(impl));
+}
+
+Region Region::intersected(const Region& other) const {
+  auto impl = std::make_unique<Impl>(*impl_);
+  impl->set.intersection(other.impl_->set);
+  return Region(std::move(impl));
+}
+
+Region Region::minus(const Region& other) const {
+  auto impl = std::make_unique<Impl>(*impl_);
+  impl->set.difference(other.impl_->set);
+  return Region(std::move(impl));
+}
+
+bool Region::is_empty() const { return impl_->set.is_empty(); }
+
+std::size_t Region::polygon_count() const { return impl_->set.number_of_polygons_with_holes(); }
+
+CertifiedArea Region::area() const {
+  CertifiedArea area;
+  for (const auto& polygon : polygons_of(impl_->set)) {
+    add_boundary(polygon.outer_boundary(), area);
+    for (auto hole = polygon.holes_begin(); hole != polygon.holes_end(); ++hole) add_boundary(*hole, area);
+  }
+  return area;
+}
+
+}  // namespace clm

@@ -1,0 +1,77 @@
+#pragma once
+/// \file Exact planar regions bounded by segments and circular arcs (CGAL
+/// general polygon sets over Epeck with circle-segment traits, hidden behind
+/// this small header so only region.cpp pays for the instantiation).
+
+#include "geometry/interval.h"
+#include "geometry/rational.h"
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace clm {
+
+/// One edge of a closed boundary loop, from the previous vertex to `to`:
+/// a segment, or an arc about a rational `center` (both ends at the same
+/// distance from it, exactly), running counter-clockwise when `ccw`.
+struct LoopEdge {
+  Point2 to;
+  std::optional<Point2> center;
+  bool ccw = true;
+};
+
+/// A simple closed loop starting and ending at `start`, counter-clockwise
+/// (interior on the left). Rational vertices, centres and squared radii keep
+/// every construction exact (CGAL_NOTES pitfall 2).
+struct Loop {
+  Point2 start;
+  std::vector<LoopEdge> edges;
+  void line_to(const Point2& p) { edges.push_back({p, std::nullopt, true}); }
+  void arc_to(const Point2& p, const Point2& center, bool ccw) { edges.push_back({p, center, ccw}); }
+};
+
+/// Area split into its exact rational part and a certified transcendental
+/// rest (arc angles), so rational regions have exact areas.
+struct CertifiedArea {
+  Rational exact = 0;
+  Interval rest;
+  Interval value() const { return Interval(exact) + rest; }
+};
+
+/// A regularised closed region of the plane (possibly empty, with holes,
+/// several components), exact.
+class Region {
+ public:
+  Region();
+  /// The region inside a simple counter-clockwise loop. Throws
+  /// std::invalid_argument when the loop is not closed, an arc end is off
+  /// its circle, or the result is not a valid counter-clockwise polygon
+  /// (CGAL_NOTES pitfalls 4-6).
+  static Region from_loop(const Loop& loop);
+  /// Union of many regions, aggregated (divide and conquer) in one call.
+  static Region join_all(const std::vector<Region>& parts);
+
+  Region(const Region& other);
+  Region(Region&& other) noexcept;
+  Region& operator=(const Region& other);
+  Region& operator=(Region&& other) noexcept;
+  ~Region();
+
+  Region joined(const Region& other) const;
+  Region intersected(const Region& other) const;
+  Region minus(const Region& other) const;
+
+  bool is_empty() const;
+  /// Number of polygons with holes (faces touching at a point merge here).
+  std::size_t polygon_count() const;
+  /// Certified area by Green's theorem over the exact boundary.
+  CertifiedArea area() const;
+
+ private:
+  struct Impl;
+  explicit Region(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace clm

@@ -1,0 +1,52 @@
+#pragma once
+/// \file Rational rotations: (cos, sin) pairs with cos^2 + sin^2 = 1 exactly,
+/// parametrised by t = tan(theta/2) (SPEC 2), and the snapping of decimal
+/// angles to them.
+
+#include "geometry/interval.h"
+#include "geometry/rational.h"
+
+namespace clm {
+
+/// A rotation by an angle whose cosine and sine are rational.
+struct Rotation {
+  Rational cos = 1;
+  Rational sin = 0;
+
+  /// Rotation by theta with tan(theta/2) = t: cos = (1-t^2)/(1+t^2),
+  /// sin = 2t/(1+t^2). Every rational rotation but the half turn is one.
+  static Rotation from_tan_half(const Rational& t);
+  /// Rotation by k quarter turns (exact).
+  static Rotation quarter_turns(int k);
+
+  Vec2 apply(const Vec2& v) const { return {cos * v.x - sin * v.y, sin * v.x + cos * v.y}; }
+  Rotation inverse() const { return {cos, -sin}; }
+  friend Rotation operator*(const Rotation& a, const Rotation& b) {
+    return {a.cos * b.cos - a.sin * b.sin, a.sin * b.cos + a.cos * b.sin};
+  }
+  friend bool operator==(const Rotation&, const Rotation&) = default;
+
+  /// The angle in (-pi, pi], certified.
+  Interval angle() const;
+};
+
+/// Largest angle error allowed when a decimal angle is snapped (SPEC 2).
+inline constexpr double kSnapToleranceRad = 1e-12;
+
+/// The simplest rational (least denominator, then least numerator) in the
+/// closed interval [lo, hi], 0 <= lo <= hi (continued fractions).
+Rational simplest_rational_between(const Rational& lo, const Rational& hi);
+
+/// tan(theta/2) of least denominator with |theta' - theta| <= 1e-12 rad,
+/// theta = degrees * pi / 180 in (0, 180) degrees.
+Rational snap_tan_half(const Rational& degrees);
+
+/// Rotation for a heading given in degrees (any value): reduced to a quarter
+/// turn plus a remainder in [-45, 45] degrees, the remainder snapped by
+/// snap_tan_half, so the result is within 1e-12 rad of the request.
+Rotation snap_heading(const Rational& degrees);
+
+/// Degrees to radians, certified.
+Interval degrees_to_radians(const Rational& degrees);
+
+}  // namespace clm
