@@ -64,6 +64,7 @@ add_library(clm_io
   app/io/json_document.cpp
   app/io/number_text.cpp
   app/io/path_reader.cpp
+  app/io/path_writer.cpp
   app/io/scenario_reader.cpp
   app/io/report_json.cpp
 )
@@ -75,6 +76,7 @@ add_executable(clm
   app/main.cpp
   app/command_line.cpp
   app/command_lemma.cpp
+  app/command_random_path.cpp
 )
 target_link_libraries(clm PRIVATE clm_io clm_proofs Boost::program_options clm_warnings)
 

@@ -63,7 +63,7 @@ int run_lemma(const std::vector<std::string>& args, std::ostream& out) {
     if (!w_text) throw InputError("--w", "required for a path file");
     w = parse_rational_text(*w_text, "--w");
     if (w <= 0) throw InputError("--w", "must be > 0");
-    path.emplace(read_path(document, "path", w));
+    path.emplace(read_path(document, "", w));
   }
   const Corridor corridor(*path, w);
   const AreaLemmaResult result = check_area_lemma(corridor);

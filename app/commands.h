@@ -12,4 +12,8 @@ namespace clm::app {
 /// `clm lemma PATH --w W [--json]`: the area lemma (paper, Lemma 2).
 int run_lemma(const std::vector<std::string>& args, std::ostream& out);
 
+/// `clm random-path --seed S --pieces N --w W`: a seeded random path in P
+/// as a path file (the generator the tests and benchmarks use).
+int run_random_path(const std::vector<std::string>& args, std::ostream& out);
+
 }  // namespace clm::app

@@ -14,7 +14,8 @@ namespace {
 constexpr const char* kUsage =
     "usage: clm <command> [arguments]\n"
     "commands:\n"
-    "  lemma PATH --w W [--json]   area lemma check of a path (or scenario) file\n";
+    "  lemma PATH --w W [--json]                   area lemma check of a path (or scenario) file\n"
+    "  random-path --seed S --pieces N --w W       a seeded random path in P, as a path file\n";
 
 }  // namespace
 
@@ -32,6 +33,8 @@ int main(int argc, char** argv) {
     int status = 2;
     if (command == "lemma") {
       status = clm::app::run_lemma(args, out);
+    } else if (command == "random-path") {
+      status = clm::app::run_random_path(args, out);
     } else {
       throw clm::InputError("command", "unknown command '" + command + "' (try clm --help)");
     }

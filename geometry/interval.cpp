@@ -135,6 +135,18 @@ Interval tan(const Interval& a) {
   return out;
 }
 
+Interval cos(const Interval& a) {
+  Interval out;
+  mpfi_cos(out.value_, a.value_);
+  return out;
+}
+
+Interval sin(const Interval& a) {
+  Interval out;
+  mpfi_sin(out.value_, a.value_);
+  return out;
+}
+
 Interval hull(const Interval& a, const Interval& b) {
   Interval out;
   mpfi_union(out.value_, a.value_, b.value_);
@@ -146,6 +158,16 @@ Rational Interval::hi_rational() const { return to_rational(&value_->right); }
 
 std::string Interval::lo_decimal(int digits) const { return to_decimal(&value_->left, digits, MPFR_RNDD); }
 std::string Interval::hi_decimal(int digits) const { return to_decimal(&value_->right, digits, MPFR_RNDU); }
+
+std::string Interval::text(int digits) const {
+  const auto bound = [digits](mpfr_srcptr x, mpfr_rnd_t mode) {
+    if (mpfr_zero_p(x) || mpfr_get_exp(x) > -20) return to_decimal(x, digits, mode);
+    char buffer[64];
+    mpfr_snprintf(buffer, sizeof buffer, mode == MPFR_RNDD ? "%.*RDe" : "%.*RUe", 3, x);
+    return std::string(buffer);
+  };
+  return "[" + bound(&value_->left, MPFR_RNDD) + ", " + bound(&value_->right, MPFR_RNDU) + "]";
+}
 
 double Interval::approx() const {
   mpfr_t mid;

@@ -45,6 +45,8 @@ class Interval {
   /// Angle of the vector (x, y), in (-pi, pi].
   friend Interval atan2(const Interval& y, const Interval& x);
   friend Interval tan(const Interval& a);
+  friend Interval cos(const Interval& a);
+  friend Interval sin(const Interval& a);
 
   /// Smallest enclosing interval of both.
   friend Interval hull(const Interval& a, const Interval& b);
@@ -56,6 +58,9 @@ class Interval {
   /// outward (lo down, hi up), so the printed interval still encloses.
   std::string lo_decimal(int digits = 20) const;
   std::string hi_decimal(int digits = 20) const;
+  /// "[lo, hi]" for people: outward-rounded, scientific notation for tiny
+  /// magnitudes.
+  std::string text(int digits = 15) const;
   /// A double near the midpoint, for convenience only: never decides.
   double approx() const;
 

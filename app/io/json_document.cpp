@@ -47,7 +47,12 @@ class ExactSax {
   bool end_object() { return close(); }
   bool start_array(std::size_t) { return open(JsonValue::Kind::array); }
   bool end_array() { return close(); }
-  bool parse_error(std::size_t position, const std::string&, const nlohmann::detail::exception& e) {
+  bool parse_error(std::size_t position, const std::string& token, const nlohmann::detail::exception& e) {
+    if (e.id == 406) {  // a number literal beyond double range: name its field
+      throw InputError(current_field(), "number '" + token.substr(0, 40) + (token.size() > 40 ? "...'" : "'") +
+                                            " is too large (at most " + std::to_string(kMaxNumberChars) +
+                                            " characters and exponent +-" + std::to_string(kMaxDecimalExponent) + ")");
+    }
     std::string what = e.what();
     if (const auto colon = what.rfind(": "); colon != std::string::npos) what = what.substr(colon + 2);
     throw InputError(source_, "malformed JSON at byte " + std::to_string(position) + ": " + what);
@@ -56,6 +61,20 @@ class ExactSax {
   JsonValue result() { return std::move(root_); }
 
  private:
+  /// Field path of the value being parsed, e.g. `path.pieces[0].line`.
+  std::string current_field() const {
+    std::string out;
+    std::size_t key = 0;
+    for (const auto& level : stack_) {
+      if (level.kind == JsonValue::Kind::object) {
+        if (key < keys_.size()) out += (out.empty() ? "" : ".") + keys_[key++];
+      } else {
+        out += "[" + std::to_string(level.items.size()) + "]";
+      }
+    }
+    return out.empty() ? source_ : out;
+  }
+
   bool number(const std::string& literal) {
     JsonValue v;
     v.kind = JsonValue::Kind::number;

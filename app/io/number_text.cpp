@@ -16,6 +16,12 @@ bool all_digits(std::string_view s) {
   return true;
 }
 
+/// Decimal digits to an integer (Boost would read a leading 0 as octal).
+Integer decimal_integer(std::string_view digits) {
+  const auto first = digits.find_first_not_of('0');
+  return first == std::string_view::npos ? Integer(0) : Integer(std::string(digits.substr(first)));
+}
+
 Integer power_of_ten(long n) {
   Integer out = 1;
   for (long i = 0; i < n; ++i) out *= 10;
@@ -29,7 +35,7 @@ Integer parse_integer(std::string_view s, const std::string& field) {
     s.remove_prefix(1);
   }
   if (!all_digits(s)) throw InputError(field, "'" + std::string(s) + "' is not an integer");
-  Integer out{std::string(s)};
+  Integer out = decimal_integer(s);
   if (negative) out = -out;
   return out;
 }
@@ -67,7 +73,7 @@ Rational parse_decimal(std::string_view s, const std::string& field) {
   if (exponent > kMaxDecimalExponent || exponent < -kMaxDecimalExponent - static_cast<long>(kMaxNumberChars)) {
     throw InputError(field, "number '" + text + "' has an exponent beyond +-" + std::to_string(kMaxDecimalExponent));
   }
-  Integer digits{std::string(whole) + std::string(fraction)};
+  const Integer digits = decimal_integer(std::string(whole) + std::string(fraction));
   Rational out = exponent >= 0 ? Rational(digits * power_of_ten(exponent)) : Rational(digits, power_of_ten(-exponent));
   if (negative) out = -out;
   return out;

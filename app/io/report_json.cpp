@@ -31,7 +31,7 @@ nlohmann::json path_report_json(const Path& path) {
 }
 
 std::string interval_text(const Interval& x) {
-  return "[" + x.lo_decimal(15) + ", " + x.hi_decimal(15) + "]";
+  return x.text();
 }
 
 }  // namespace clm

@@ -66,7 +66,11 @@ Scenario read_scenario(const JsonValue& value, const ScenarioOverrides& override
   require_positive(w, field_name(source, "w"));
   const Rational f = source.rational("f", std::nullopt);
   require_positive(f, field_name(source, "f"));
-  if (f >= w) throw InputError(field_name(source, "f"), "footprint f must be below the corridor width w (f >= w is the paper's trivial case)");
+  if (f >= w) {
+    throw InputError(field_name(source, "f"), "footprint f = " + to_exact_string(f) + " must be below the corridor width w = " +
+                                                  to_exact_string(w) + " (from " + field_name(source, "w") +
+                                                  "; f >= w is the paper's trivial case)");
+  }
   const Rational v_gv = source.rational("v_gv", std::nullopt);
   require_positive(v_gv, field_name(source, "v_gv"));
   const Rational v_uav = source.rational("v_uav", std::nullopt);
