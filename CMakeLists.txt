@@ -42,6 +42,7 @@ add_library(clm_geometry
   geometry/region.cpp
   geometry/corridor.cpp
   geometry/random_path.cpp
+  geometry/quadratic_root.cpp
 )
 target_include_directories(clm_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CLM_MPFI_INCLUDE})
 target_link_libraries(clm_geometry
@@ -52,12 +53,24 @@ if(NOT CLM_CGAL_CHECKS)
   set_source_files_properties(geometry/region.cpp PROPERTIES COMPILE_DEFINITIONS "NDEBUG;CGAL_NDEBUG")
 endif()
 
+# --- planner: CLM and its variants, timelines -------------------------------
+add_library(clm_planner
+  planner/plan.cpp
+  planner/traversal_spacing.cpp
+  planner/clm_planner.cpp
+  planner/timeline.cpp
+)
+target_include_directories(clm_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(clm_planner PUBLIC clm_geometry PRIVATE clm_warnings)
+
 # --- proofs: lemma and theorem checks, verifiers ---------------------------
 add_library(clm_proofs
   proofs/area_lemma.cpp
+  proofs/plan_bounds.cpp
+  proofs/worst_case.cpp
 )
 target_include_directories(clm_proofs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(clm_proofs PUBLIC clm_geometry PRIVATE clm_warnings)
+target_link_libraries(clm_proofs PUBLIC clm_planner PRIVATE clm_warnings)
 
 # --- app/io: JSON and text I/O, kept out of the exact core ------------------
 add_library(clm_io
@@ -65,17 +78,19 @@ add_library(clm_io
   app/io/number_text.cpp
   app/io/path_reader.cpp
   app/io/path_writer.cpp
+  app/io/plan_io.cpp
   app/io/scenario_reader.cpp
   app/io/report_json.cpp
 )
 target_include_directories(clm_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(clm_io PUBLIC clm_geometry nlohmann_json::nlohmann_json PRIVATE clm_warnings)
+target_link_libraries(clm_io PUBLIC clm_proofs nlohmann_json::nlohmann_json PRIVATE clm_warnings)
 
 # --- app: the clm program ---------------------------------------------------
 add_executable(clm
   app/main.cpp
   app/command_line.cpp
   app/command_lemma.cpp
+  app/command_plan.cpp
   app/command_random_path.cpp
 )
 target_link_libraries(clm PRIVATE clm_io clm_proofs Boost::program_options clm_warnings)
@@ -90,7 +105,10 @@ if(CLM_BUILD_TESTS)
     tests/geometry/rotation_test.cpp
     tests/geometry/path_test.cpp
     tests/geometry/corridor_test.cpp
+    tests/planner/clm_planner_test.cpp
+    tests/proofs/worst_case_test.cpp
     tests/app/bad_input_test.cpp
+    tests/app/plan_file_test.cpp
   )
   target_compile_definitions(clm_tests PRIVATE
     CLM_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -105,4 +123,6 @@ if(CLM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(bench_corridor benchmarks/bench_corridor.cpp)
   target_link_libraries(bench_corridor PRIVATE clm_geometry benchmark::benchmark clm_warnings)
+  add_executable(bench_planner benchmarks/bench_planner.cpp)
+  target_link_libraries(bench_planner PRIVATE clm_planner benchmark::benchmark clm_warnings)
 endif()

@@ -12,6 +12,10 @@ namespace clm::app {
 /// `clm lemma PATH --w W [--json]`: the area lemma (paper, Lemma 2).
 int run_lemma(const std::vector<std::string>& args, std::ostream& out);
 
+/// `clm plan SCENARIO [-o plan.json] [--json]`: the scenario's planner's
+/// plan, written to a plan file, and the path and plan parts of the report.
+int run_plan(const std::vector<std::string>& args, std::ostream& out);
+
 /// `clm random-path --seed S --pieces N --w W`: a seeded random path in P
 /// as a path file (the generator the tests and benchmarks use).
 int run_random_path(const std::vector<std::string>& args, std::ostream& out);

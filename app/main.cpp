@@ -15,6 +15,7 @@ constexpr const char* kUsage =
     "usage: clm <command> [arguments]\n"
     "commands:\n"
     "  lemma PATH --w W [--json]                   area lemma check of a path (or scenario) file\n"
+    "  plan SCENARIO [-o plan.json] [--json]       plan (default: Conformal Lawn Mower) and its length bounds\n"
     "  random-path --seed S --pieces N --w W       a seeded random path in P, as a path file\n";
 
 }  // namespace
@@ -33,6 +34,8 @@ int main(int argc, char** argv) {
     int status = 2;
     if (command == "lemma") {
       status = clm::app::run_lemma(args, out);
+    } else if (command == "plan") {
+      status = clm::app::run_plan(args, out);
     } else if (command == "random-path") {
       status = clm::app::run_random_path(args, out);
     } else {

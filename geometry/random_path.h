@@ -9,9 +9,13 @@
 namespace clm {
 
 /// A random G1 path of `pieces` pieces, alternating lines and arcs at random,
-/// radii in [w/2, 5w/2], turns of up to 90 deg, the heading kept within
-/// 80 deg of the start heading so the path makes steady progress. Every
-/// number is a small rational. The same seed gives the same path.
+/// lines w/4 to 3w long, radii in [w/2, 5w/2], turns of up to 90 deg, the
+/// heading kept within 80 deg of the start heading so the path makes steady
+/// progress. Every number is a small rational. The same seed gives the same
+/// path.
 Path random_path_in_p(std::uint64_t seed, std::size_t pieces, const Rational& w);
+
+/// The same generator, run until the path is at least `length` long.
+Path random_path_in_p_of_length(std::uint64_t seed, const Rational& length, const Rational& w);
 
 }  // namespace clm

@@ -30,6 +30,42 @@ nlohmann::json path_report_json(const Path& path) {
   return out;
 }
 
+nlohmann::json certainty_json(Certainty c) {
+  if (c == Certainty::undecided) return "undecided";
+  return c == Certainty::yes;
+}
+
+nlohmann::json plan_report_json(const Plan& plan, const PlanBounds& bounds) {
+  return {{"planner", plan.planner},
+          {"traversals", bounds.traversals},
+          {"legs", plan.legs.size()},
+          {"length", interval_json(bounds.length)},
+          {"lower_bound", interval_json(bounds.lower_bound)},
+          {"ratio", interval_json(bounds.ratio)},
+          {"wait_time", interval_json(bounds.wait_time)},
+          {"theorem2", {{"ratio_at_most_2", certainty_json(bounds.ratio_at_most_two)}}}};
+}
+
+nlohmann::json timeline_json(const Plan& plan, const UavTimeline& uav, const DeadlineTimeline& deadline) {
+  static const char* kinds[] = {"line", "arc", "hover"};
+  nlohmann::json legs = nlohmann::json::array();
+  for (std::size_t i = 0; i < plan.legs.size(); ++i) {
+    legs.push_back({{"leg", i},
+                    {"kind", kinds[plan.legs[i].index()]},
+                    {"start", interval_json(uav.legs[i].start)},
+                    {"end", interval_json(uav.legs[i].end)}});
+  }
+  nlohmann::json junctions = nlohmann::json::array(), traversals = nlohmann::json::array();
+  for (const auto& t : deadline.junction_times) junctions.push_back(interval_json(t));
+  for (const auto& t : deadline.traversal_times) traversals.push_back(interval_json(t));
+  return {{"uav", {{"legs", legs}, {"end_time", interval_json(uav.end_time)}, {"hover_time", interval_json(uav.hover_time)}}},
+          {"deadline",
+           {{"t0", interval_json(deadline.t0)},
+            {"t_end", interval_json(deadline.t_end)},
+            {"junctions", junctions},
+            {"traversals", traversals}}}};
+}
+
 std::string interval_text(const Interval& x) {
   return x.text();
 }

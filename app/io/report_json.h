@@ -3,6 +3,8 @@
 
 #include "geometry/interval.h"
 #include "geometry/path.h"
+#include "planner/timeline.h"
+#include "proofs/plan_bounds.h"
 
 #include <nlohmann/json.hpp>
 
@@ -17,6 +19,13 @@ nlohmann::json point_json(const Point2& p);
 /// The "path" part of the report: length, piece count, least radius, and
 /// the angle each snapped arc actually uses.
 nlohmann::json path_report_json(const Path& path);
+/// A certified yes/no as true/false, or "undecided".
+nlohmann::json certainty_json(Certainty c);
+/// The "plan" part of the report (SPEC 9) plus the Theorem 2 verdict.
+nlohmann::json plan_report_json(const Plan& plan, const PlanBounds& bounds);
+/// The UAV and deadline timelines, every time an enclosure.
+nlohmann::json timeline_json(const Plan& plan, const UavTimeline& uav, const DeadlineTimeline& deadline);
+
 /// Human-readable "[lo, hi]" of an enclosure.
 std::string interval_text(const Interval& x);
 

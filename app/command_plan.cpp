@@ -1,0 +1,57 @@
+#include "app/command_line.h"
+#include "app/commands.h"
+#include "app/io/plan_io.h"
+#include "app/io/report_json.h"
+#include "app/io/scenario_reader.h"
+#include "planner/planner.h"
+#include "planner/timeline.h"
+#include "proofs/plan_bounds.h"
+
+namespace clm::app {
+
+namespace {
+
+const char* certainty_text(Certainty c) {
+  return c == Certainty::yes ? "holds" : (c == Certainty::no ? "fails" : "undecided");
+}
+
+void print_plan_text(const Scenario& scenario, const PlanBounds& b, std::ostream& out) {
+  out << "scenario: " << scenario.name << "\n";
+  out << "path: " << scenario.path.piece_count() << " pieces, length d in " << scenario.path.length().text() << "\n";
+  out << "plan: " << b.traversals << " traversals\n";
+  out << "  length          in " << b.length.text() << "\n";
+  out << "  lower bound (w/f) d in " << b.lower_bound.text() << "\n";
+  out << "  ratio           in " << b.ratio.text() << "\n";
+  out << "  hover time      in " << b.wait_time.text() << " s\n";
+  out << "Theorem 2 (ratio <= 2): " << certainty_text(b.ratio_at_most_two) << "\n";
+}
+
+}  // namespace
+
+int run_plan(const std::vector<std::string>& args, std::ostream& out) {
+  CommandLine cl("clm plan SCENARIO [--plan FILE] [-o plan.json] [--json]", args);
+  cl.add_option("output,o", "write the plan file here");
+  cl.add_option("plan", "read this plan file (checked exactly) instead of planning");
+  cl.add_flag("json", "print the report as JSON");
+  cl.add_scenario_overrides();
+  cl.parse(1);
+  const Scenario scenario = read_scenario_file(cl.positional(0), cl.overrides());
+  const auto plan_file = cl.option("plan");
+  const Plan plan = plan_file ? read_plan_file(*plan_file, scenario.path) : make_planner(scenario.planner)->plan(scenario);
+  const PlanBounds bounds = plan_bounds(plan, scenario);
+  if (cl.flag("json")) {
+    const nlohmann::json report = {
+        {"scenario", scenario.name},
+        {"path", path_report_json(scenario.path)},
+        {"plan", plan_report_json(plan, bounds)},
+        {"timeline",
+         timeline_json(plan, uav_timeline(plan, scenario), deadline_timeline(scenario, plan.traversals))}};
+    out << report.dump(2) << "\n";
+  } else {
+    print_plan_text(scenario, bounds, out);
+  }
+  if (const auto file = cl.option("output")) write_file_atomically(*file, plan_json(plan).dump(2) + "\n");
+  return 0;
+}
+
+}  // namespace clm::app

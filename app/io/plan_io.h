@@ -1,0 +1,27 @@
+#pragma once
+/// \file Plan files (SPEC 7), written and read back exactly.
+
+#include "app/io/json_document.h"
+#include "planner/plan.h"
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+namespace clm {
+
+/// `{"planner", "traversals": [POS...], "legs": [...]}`, numbers exact.
+/// "planner" and "traversals" are optional metadata.
+nlohmann::json plan_json(const Plan& plan);
+/// An exact path position `{"piece": i, "at": q}`.
+nlohmann::json position_json(const PathPosition& p);
+
+/// Reads a plan and checks it against `path` (continuity, circular arcs,
+/// hover positions on the path): InputError naming `legs[i]` otherwise.
+Plan read_plan(const JsonValue& value, const Path& path);
+Plan read_plan_file(const std::filesystem::path& file, const Path& path);
+
+/// Writes `text` to `file` through a temporary file and a rename, so a
+/// failed run never leaves half a file.
+void write_file_atomically(const std::filesystem::path& file, const std::string& text);
+
+}  // namespace clm

@@ -1,0 +1,24 @@
+#pragma once
+/// \file The Conformal Lawn Mower plan, exactly as the paper's Algorithm 1
+/// states it (SPEC 6).
+
+#include "planner/planner.h"
+
+namespace clm {
+
+/// Traversals D(s_k) at the chord-rule positions, flown over their inner part
+/// (offsets -(w-f)/2 to +(w-f)/2, alternating from `start_side`), joined by
+/// transits along the path's offset at (w-f)/2 on the side where the
+/// traversal ended. With a finite horizon, a hover before each transit waits
+/// until the path up to s_{k+1} is known.
+class ClmPlanner : public Planner {
+ public:
+  std::string name() const override { return "clm"; }
+  Plan plan(const Scenario& scenario) const override;
+};
+
+/// Legs along the path's offset curve at signed offset `offset` (positive to
+/// the left) from `from` to `to`: segments on lines, concentric arcs on arcs.
+std::vector<Leg> offset_legs(const Path& path, const Rational& offset, const PathPosition& from, const PathPosition& to);
+
+}  // namespace clm

@@ -1,0 +1,27 @@
+#pragma once
+/// \file One interface for every planner (STYLE, as OMPL's solve): a plan
+/// from a scenario. The verifier accepts any Plan, not only these.
+
+#include "planner/plan.h"
+#include "planner/scenario.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace clm {
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  /// The name scenarios and reports use ("clm", ...).
+  virtual std::string name() const = 0;
+  virtual Plan plan(const Scenario& scenario) const = 0;
+};
+
+/// The planner called `name`; InputError("planner", ...) for an unknown name.
+std::unique_ptr<Planner> make_planner(const std::string& name, const std::string& field = "planner");
+/// Names make_planner accepts.
+std::vector<std::string> planner_names();
+
+}  // namespace clm

@@ -1,0 +1,36 @@
+#pragma once
+/// \file Where Algorithm 1 places its traversals (SPEC 6): s_0 = 0, and
+/// s_{k+1} the least s > s_k at which an endpoint of D(s) is at distance f
+/// from the same endpoint of D(s_k), snapped to a rational position just
+/// before it; the final traversal at s = d.
+
+#include "geometry/path.h"
+
+#include <optional>
+#include <vector>
+
+namespace clm {
+
+/// The only tolerance of the project (SPEC 6, STYLE): an irrational spacing
+/// root is snapped to a rational position that moves every traversal
+/// endpoint by at most this many metres, always backwards (spacing <= f).
+inline const Rational kSnapBoundMetres{1, 1000000000};
+
+/// The left (+w/2) and right (-w/2) ends of D at a position.
+struct TraversalEnds {
+  Point2 right;
+  Point2 left;
+};
+TraversalEnds traversal_ends(const Path& path, const Rational& w, const PathPosition& s);
+
+/// The next traversal after `from` by the chord rule with spacing `spacing`,
+/// or nullopt when no endpoint gets `spacing` away before the path end.
+/// Roots are found exactly per piece (a quadratic in the piece's parameter:
+/// the distance on a line, tan(phi/2) on an arc) and across junctions.
+std::optional<PathPosition> next_traversal(const Path& path, const Rational& w, const Rational& spacing,
+                                           const PathPosition& from);
+
+/// All traversal positions s_0 = 0 < s_1 < ... < s_K = d of Algorithm 1.
+std::vector<PathPosition> traversal_positions(const Path& path, const Rational& w, const Rational& spacing);
+
+}  // namespace clm
