@@ -43,6 +43,7 @@ add_library(clm_geometry
   geometry/corridor.cpp
   geometry/random_path.cpp
   geometry/quadratic_root.cpp
+  geometry/swath.cpp
 )
 target_include_directories(clm_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CLM_MPFI_INCLUDE})
 target_link_libraries(clm_geometry
@@ -58,6 +59,7 @@ add_library(clm_planner
   planner/plan.cpp
   planner/traversal_spacing.cpp
   planner/clm_planner.cpp
+  planner/clm_certified_planner.cpp
   planner/timeline.cpp
 )
 target_include_directories(clm_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -68,6 +70,7 @@ add_library(clm_proofs
   proofs/area_lemma.cpp
   proofs/plan_bounds.cpp
   proofs/worst_case.cpp
+  proofs/spatial_verifier.cpp
 )
 target_include_directories(clm_proofs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(clm_proofs PUBLIC clm_planner PRIVATE clm_warnings)
@@ -91,6 +94,7 @@ add_executable(clm
   app/command_line.cpp
   app/command_lemma.cpp
   app/command_plan.cpp
+  app/command_verify.cpp
   app/command_random_path.cpp
 )
 target_link_libraries(clm PRIVATE clm_io clm_proofs Boost::program_options clm_warnings)

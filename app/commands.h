@@ -16,6 +16,10 @@ int run_lemma(const std::vector<std::string>& args, std::ostream& out);
 /// plan, written to a plan file, and the path and plan parts of the report.
 int run_plan(const std::vector<std::string>& args, std::ostream& out);
 
+/// `clm verify SCENARIO [--plan plan.json] [--spatial-only] [--json]`: the
+/// verify report (SPEC 9): path, corridor, plan and spatial parts.
+int run_verify(const std::vector<std::string>& args, std::ostream& out);
+
 /// `clm random-path --seed S --pieces N --w W`: a seeded random path in P
 /// as a path file (the generator the tests and benchmarks use).
 int run_random_path(const std::vector<std::string>& args, std::ostream& out);

@@ -1,9 +1,11 @@
 #include "geometry/region.h"
 
 #include "geometry/kernel.h"
+#include "geometry/rotation.h"
 
 #include <CGAL/Boolean_set_operations_2/Gps_polygon_validation.h>
 
+#include <algorithm>
 #include <iterator>
 #include <stdexcept>
 
@@ -103,6 +105,74 @@ std::vector<PolygonWithHoles> polygons_of(const PolygonSet& set) {
   return out;
 }
 
+/// Green's term of a halfedge: its curve's term, negated when the halfedge
+/// runs against the curve.
+template <class Halfedge>
+void add_halfedge_term(const Halfedge& he, CertifiedArea& area) {
+  CertifiedArea term;
+  add_green_term(he->curve(), term);
+  if (he->source()->point() == he->curve().source()) {
+    area.exact += term.exact;
+    area.rest += term.rest;
+  } else {
+    area.exact -= term.exact;
+    area.rest -= term.rest;
+  }
+}
+
+/// y of the curve above x0 (x0 strictly inside its x-range), certified.
+Interval crossing_y(const XCurve& curve, const Rational& x0) {
+  if (curve.is_linear()) {
+    const Line line = curve.supporting_line();
+    return -(Interval(exact_value(line.a())) * Interval(x0) + Interval(exact_value(line.c()))) / Interval(exact_value(line.b()));
+  }
+  const Circle circle = curve.supporting_circle();
+  const Interval dx = Interval(x0) - Interval(exact_value(circle.center().x()));
+  const Interval root = sqrt(Interval(exact_value(circle.squared_radius())) - dx * dx);
+  const bool upper = (curve.orientation() == CGAL::COUNTERCLOCKWISE) != curve.is_directed_right();
+  return Interval(exact_value(circle.center().y())) + (upper ? root : -root);
+}
+
+bool strictly_in_x_range(const XCurve& curve, const Rational& x0) {
+  const OneRootNumber x(to_ft(x0));
+  return CGAL::compare(curve.left().x(), x) == CGAL::SMALLER && CGAL::compare(x, curve.right().x()) == CGAL::SMALLER;
+}
+
+/// A rational point inside the face bounded by `curves` (all its CCBs), by
+/// a vertical line between two vertex abscissae; checked exactly by parity.
+std::optional<Point2> face_witness(const std::vector<XCurve>& curves, std::vector<Interval> xs) {
+  std::sort(xs.begin(), xs.end(), [](const Interval& a, const Interval& b) { return a.lo_rational() < b.lo_rational(); });
+  std::vector<std::pair<Rational, Rational>> slabs;  // open x-ranges free of vertices, widest first
+  for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
+    if (xs[i].hi_rational() < xs[i + 1].lo_rational()) slabs.emplace_back(xs[i].hi_rational(), xs[i + 1].lo_rational());
+  }
+  std::sort(slabs.begin(), slabs.end(), [](const auto& a, const auto& b) { return a.second - a.first > b.second - b.first; });
+  for (const auto& [lo, hi] : slabs) {
+    const Rational x0 = simplest_rational_between((3 * lo + hi) / 4, (lo + 3 * hi) / 4);
+    std::vector<Interval> ys;
+    for (const auto& c : curves) {
+      if (strictly_in_x_range(c, x0)) ys.push_back(crossing_y(c, x0));
+    }
+    std::sort(ys.begin(), ys.end(), [](const Interval& a, const Interval& b) { return a.lo_rational() < b.lo_rational(); });
+    for (std::size_t i = 0; i + 1 < ys.size(); i += 2) {
+      if (!(ys[i].hi_rational() < ys[i + 1].lo_rational())) continue;
+      const Rational y0 = simplest_rational_between((3 * ys[i].hi_rational() + ys[i + 1].lo_rational()) / 4,
+                                                    (ys[i].hi_rational() + 3 * ys[i + 1].lo_rational()) / 4);
+      const OneRootPoint p = to_one_root({x0, y0});
+      int below = 0;
+      bool on_boundary = false;
+      for (const auto& c : curves) {
+        if (!strictly_in_x_range(c, x0)) continue;
+        const CGAL::Comparison_result r = c.point_position(p);
+        if (r == CGAL::EQUAL) on_boundary = true;
+        if (r == CGAL::LARGER) ++below;  // p above the curve
+      }
+      if (!on_boundary && below % 2 == 1) return Point2{x0, y0};
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 Region::Region() : impl_(std::make_unique<Impl>()) {}
@@ -171,6 +241,39 @@ CertifiedArea Region::area() const {
     for (auto hole = polygon.holes_begin(); hole != polygon.holes_end(); ++hole) add_boundary(*hole, area);
   }
   return area;
+}
+
+std::vector<RegionFace> Region::faces() const {
+  std::vector<RegionFace> out;
+  const auto& arrangement = impl_->set.arrangement();
+  for (auto face = arrangement.faces_begin(); face != arrangement.faces_end(); ++face) {
+    if (face->is_unbounded() || !face->contained()) continue;
+    RegionFace result;
+    std::vector<XCurve> curves;
+    std::vector<Interval> xs;
+    const auto walk = [&](auto circulator) {
+      const auto first = circulator;
+      do {
+        add_halfedge_term(circulator, result.area);
+        curves.push_back(circulator->curve());
+        const OneRootPoint& p = circulator->source()->point();
+        result.vertices.push_back({certified(p.x()), certified(p.y()),
+                                   is_rational(p) ? std::optional<Point2>(rational_point(p)) : std::nullopt});
+        xs.push_back(certified(p.x()));
+      } while (++circulator != first);
+    };
+    walk(face->outer_ccb());
+    for (auto hole = face->inner_ccbs_begin(); hole != face->inner_ccbs_end(); ++hole) walk(*hole);
+    const auto witness = face_witness(curves, xs);
+    if (!witness) throw std::logic_error("Region::faces: no witness point found for a face");
+    result.witness = *witness;
+    out.push_back(std::move(result));
+  }
+  return out;
+}
+
+bool Region::contains_in_interior(const Point2& p) const {
+  return impl_->set.oriented_side(to_one_root(p)) == CGAL::ON_POSITIVE_SIDE;
 }
 
 }  // namespace clm

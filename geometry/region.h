@@ -39,6 +39,22 @@ struct CertifiedArea {
   Interval value() const { return Interval(exact) + rest; }
 };
 
+/// One connected face of a region (a face of its exact arrangement: faces
+/// touching at a single point are separate).
+struct RegionFace {
+  /// A rational point strictly inside the face, checked exactly.
+  Point2 witness;
+  CertifiedArea area;
+  /// The face's boundary vertices: enclosures, and the exact point when
+  /// both coordinates are rational.
+  struct Vertex {
+    Interval x;
+    Interval y;
+    std::optional<Point2> exact;
+  };
+  std::vector<Vertex> vertices;
+};
+
 /// A regularised closed region of the plane (possibly empty, with holes,
 /// several components), exact.
 class Region {
@@ -67,6 +83,10 @@ class Region {
   std::size_t polygon_count() const;
   /// Certified area by Green's theorem over the exact boundary.
   CertifiedArea area() const;
+  /// The connected faces, each with a witness and its area.
+  std::vector<RegionFace> faces() const;
+  /// True when p lies in the interior of the region (exact).
+  bool contains_in_interior(const Point2& p) const;
 
  private:
   struct Impl;

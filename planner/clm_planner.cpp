@@ -1,6 +1,7 @@
 #include "planner/clm_planner.h"
 
 #include "geometry/input_error.h"
+#include "planner/clm_certified_planner.h"
 #include "planner/traversal_spacing.h"
 
 namespace clm {
@@ -30,42 +31,53 @@ std::vector<Leg> offset_legs(const Path& path, const Rational& offset, const Pat
   return out;
 }
 
-Plan ClmPlanner::plan(const Scenario& scenario) const {
+Plan build_clm_plan(const Scenario& scenario, const std::vector<PathPosition>& s,
+                    const std::vector<TraversalExtension>& extensions, const std::string& planner) {
   const Path& path = scenario.path;
   const Rational inner = (scenario.w - scenario.f) / 2;
   Plan out;
-  out.planner = name();
-  out.traversals = traversal_positions(path, scenario.w, scenario.f);
+  out.planner = planner;
+  out.traversals = s;
+  const auto add = [&out](Leg leg, LegRole role) {
+    out.legs.push_back(std::move(leg));
+    out.roles.push_back(role);
+  };
   // Traversal 0 flies from the right edge to the left one (start_side
-  // "left" mirrors it); directions alternate.
-  Rational from_offset = scenario.start_side == Side::right ? -inner : inner;
-  for (std::size_t k = 0; k < out.traversals.size(); ++k) {
-    const PathPosition& s = out.traversals[k];
-    const Point2 from = offset_point(path, s, from_offset), to = offset_point(path, s, -from_offset);
-    if (k == 0) out.start = from;
-    out.legs.push_back(LineLeg{from, to});
-    out.roles.push_back(LegRole::traversal);
-    if (k + 1 == out.traversals.size()) break;
-    if (scenario.horizon) {
-      out.legs.push_back(HoverLeg{out.traversals[k + 1]});
-      out.roles.push_back(LegRole::hover);
+  // "left" mirrors it); directions alternate. sign = +1 flies right to left.
+  Rational sign = scenario.start_side == Side::right ? 1 : -1;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    const Rational from_extra = sign > 0 ? extensions[k].right : extensions[k].left;
+    const Rational to_extra = sign > 0 ? extensions[k].left : extensions[k].right;
+    const Point2 from = offset_point(path, s[k], -sign * (inner + from_extra));
+    const Point2 to = offset_point(path, s[k], sign * (inner + to_extra));
+    if (k == 0) {
+      out.start = from;
+    } else if (from_extra > 0) {
+      add(LineLeg{offset_point(path, s[k], -sign * inner), from}, LegRole::transit);
     }
-    for (auto& leg : offset_legs(path, -from_offset, s, out.traversals[k + 1])) {
-      out.legs.push_back(std::move(leg));
-      out.roles.push_back(LegRole::transit);
-    }
-    from_offset = -from_offset;
+    add(LineLeg{from, to}, LegRole::traversal);
+    if (k + 1 == s.size()) break;
+    if (to_extra > 0) add(LineLeg{to, offset_point(path, s[k], sign * inner)}, LegRole::transit);
+    if (scenario.horizon) add(HoverLeg{s[k + 1]}, LegRole::hover);
+    for (auto& leg : offset_legs(path, sign * inner, s[k], s[k + 1])) add(std::move(leg), LegRole::transit);
+    sign = -sign;
   }
   return out;
 }
 
+Plan ClmPlanner::plan(const Scenario& scenario) const {
+  const auto s = traversal_positions(scenario.path, scenario.w, scenario.f);
+  return build_clm_plan(scenario, s, std::vector<TraversalExtension>(s.size()), name());
+}
+
 std::unique_ptr<Planner> make_planner(const std::string& name, const std::string& field) {
   if (name == "clm") return std::make_unique<ClmPlanner>();
+  if (name == "clm-certified") return std::make_unique<ClmCertifiedPlanner>();
   std::string known;
   for (const auto& n : planner_names()) known += (known.empty() ? "" : ", ") + n;
   throw InputError(field, "unknown planner '" + name + "' (known: " + known + ")");
 }
 
-std::vector<std::string> planner_names() { return {"clm"}; }
+std::vector<std::string> planner_names() { return {"clm", "clm-certified"}; }
 
 }  // namespace clm

@@ -17,6 +17,19 @@ class ClmPlanner : public Planner {
   Plan plan(const Scenario& scenario) const override;
 };
 
+/// How far traversal k reaches beyond the inner part on each side.
+struct TraversalExtension {
+  Rational right = 0;
+  Rational left = 0;
+};
+
+/// A CLM-shaped plan over the traversal positions `s`: traversal k flown over
+/// its inner part widened by `extensions[k]` (out and back again to the
+/// transit offset (w-f)/2 where extended), transits on the side where the
+/// traversal ended, hovers before transits when the horizon is finite.
+Plan build_clm_plan(const Scenario& scenario, const std::vector<PathPosition>& s,
+                    const std::vector<TraversalExtension>& extensions, const std::string& planner);
+
 /// Legs along the path's offset curve at signed offset `offset` (positive to
 /// the left) from `from` to `to`: segments on lines, concentric arcs on arcs.
 std::vector<Leg> offset_legs(const Path& path, const Rational& offset, const PathPosition& from, const PathPosition& to);

@@ -113,11 +113,15 @@ std::optional<PathPosition> next_traversal(const Path& path, const Rational& w, 
   return std::nullopt;
 }
 
-std::vector<PathPosition> traversal_positions(const Path& path, const Rational& w, const Rational& spacing) {
+std::vector<PathPosition> traversal_positions(const Path& path, const Rational& w, const Rational& spacing,
+                                              const std::vector<PathPosition>& breakpoints) {
   std::vector<PathPosition> out = {path.start()};
+  auto breakpoint = breakpoints.begin();
   while (out.back() != path.end()) {
-    const auto next = next_traversal(path, w, spacing, out.back());
-    out.push_back(next ? *next : path.end());
+    while (breakpoint != breakpoints.end() && *breakpoint <= out.back()) ++breakpoint;
+    PathPosition next = next_traversal(path, w, spacing, out.back()).value_or(path.end());
+    if (breakpoint != breakpoints.end() && *breakpoint < next) next = *breakpoint;
+    out.push_back(next);
   }
   return out;
 }

@@ -31,6 +31,9 @@ std::optional<PathPosition> next_traversal(const Path& path, const Rational& w, 
                                            const PathPosition& from);
 
 /// All traversal positions s_0 = 0 < s_1 < ... < s_K = d of Algorithm 1.
-std::vector<PathPosition> traversal_positions(const Path& path, const Rational& w, const Rational& spacing);
+/// With `breakpoints`, a traversal is also placed at each breakpoint and the
+/// spacing restarts there (used by clm-certified at arc junctions).
+std::vector<PathPosition> traversal_positions(const Path& path, const Rational& w, const Rational& spacing,
+                                              const std::vector<PathPosition>& breakpoints = {});
 
 }  // namespace clm
