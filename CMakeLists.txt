@@ -109,10 +109,13 @@ if(CLM_BUILD_TESTS)
     tests/geometry/rotation_test.cpp
     tests/geometry/path_test.cpp
     tests/geometry/corridor_test.cpp
+    tests/geometry/swath_test.cpp
     tests/planner/clm_planner_test.cpp
     tests/proofs/worst_case_test.cpp
+    tests/proofs/spatial_verifier_test.cpp
     tests/app/bad_input_test.cpp
     tests/app/plan_file_test.cpp
+    tests/app/verify_command_test.cpp
   )
   target_compile_definitions(clm_tests PRIVATE
     CLM_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -129,4 +132,7 @@ if(CLM_BUILD_BENCHMARKS)
   target_link_libraries(bench_corridor PRIVATE clm_geometry benchmark::benchmark clm_warnings)
   add_executable(bench_planner benchmarks/bench_planner.cpp)
   target_link_libraries(bench_planner PRIVATE clm_planner benchmark::benchmark clm_warnings)
+  add_executable(bench_spatial benchmarks/bench_spatial.cpp)
+  target_compile_definitions(bench_spatial PRIVATE CLM_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  target_link_libraries(bench_spatial PRIVATE clm_io benchmark::benchmark clm_warnings)
 endif()

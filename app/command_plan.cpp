@@ -37,7 +37,7 @@ int run_plan(const std::vector<std::string>& args, std::ostream& out) {
   cl.parse(1);
   const Scenario scenario = read_scenario_file(cl.positional(0), cl.overrides());
   const auto plan_file = cl.option("plan");
-  const Plan plan = plan_file ? read_plan_file(*plan_file, scenario.path) : make_planner(scenario.planner)->plan(scenario);
+  const Plan plan = plan_from_file_or_planner(scenario, plan_file);
   const PlanBounds bounds = plan_bounds(plan, scenario);
   if (cl.flag("json")) {
     const nlohmann::json report = {

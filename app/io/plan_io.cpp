@@ -2,6 +2,7 @@
 
 #include "app/io/report_json.h"
 #include "geometry/input_error.h"
+#include "planner/planner.h"
 
 #include <algorithm>
 #include <fstream>
@@ -106,6 +107,11 @@ Plan read_plan(const JsonValue& value, const Path& path) {
 }
 
 Plan read_plan_file(const std::filesystem::path& file, const Path& path) { return read_plan(read_json_file(file), path); }
+
+Plan plan_from_file_or_planner(const Scenario& scenario, const std::optional<std::string>& plan_file) {
+  if (plan_file) return read_plan_file(*plan_file, scenario.path);
+  return make_planner(scenario.planner)->plan(scenario);
+}
 
 void write_file_atomically(const std::filesystem::path& file, const std::string& text) {
   const std::filesystem::path temp = file.string() + ".tmp";

@@ -3,6 +3,9 @@
 
 #include "app/io/json_document.h"
 #include "planner/plan.h"
+#include "planner/scenario.h"
+
+#include <optional>
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -19,6 +22,10 @@ nlohmann::json position_json(const PathPosition& p);
 /// hover positions on the path): InputError naming `legs[i]` otherwise.
 Plan read_plan(const JsonValue& value, const Path& path);
 Plan read_plan_file(const std::filesystem::path& file, const Path& path);
+
+/// The plan in `plan_file` (checked against the scenario's path), or the
+/// scenario's planner's plan when no file is given.
+Plan plan_from_file_or_planner(const Scenario& scenario, const std::optional<std::string>& plan_file);
 
 /// Writes `text` to `file` through a temporary file and a rename, so a
 /// failed run never leaves half a file.

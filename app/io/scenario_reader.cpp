@@ -3,6 +3,9 @@
 #include "app/io/number_text.h"
 #include "app/io/path_reader.h"
 #include "geometry/input_error.h"
+#include "planner/planner.h"
+
+#include <algorithm>
 
 namespace clm {
 
@@ -86,7 +89,11 @@ Scenario read_scenario(const JsonValue& value, const ScenarioOverrides& override
   std::string name;
   if (const auto n = source.get("name")) name = read_string(n->first, n->second);
   std::string planner = "clm";
-  if (const auto p = source.get("planner")) planner = read_string(p->first, p->second);
+  if (const auto p = source.get("planner")) {
+    planner = read_string(p->first, p->second);
+    const auto names = planner_names();
+    if (std::find(names.begin(), names.end(), planner) == names.end()) make_planner(planner, p->second);  // throws, naming the known ones
+  }
   Side side = Side::right;
   if (const auto s = source.get("start_side")) {
     const std::string text = read_string(s->first, s->second);

@@ -1,0 +1,77 @@
+#include "test_data.h"
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+namespace clm {
+namespace {
+
+/// An enclosure as SPEC 9 writes it: lo <= hi as decimals, and an approx.
+::testing::AssertionResult is_enclosure(const nlohmann::json& j) {
+  if (!j.is_object() || !j.contains("lo") || !j.contains("hi") || !j.contains("approx")) {
+    return ::testing::AssertionFailure() << "not an enclosure: " << j.dump();
+  }
+  if (!j["lo"].is_string() || !j["hi"].is_string() || !j["approx"].is_number()) {
+    return ::testing::AssertionFailure() << "wrong types: " << j.dump();
+  }
+  if (std::stod(j["lo"].get<std::string>()) > std::stod(j["hi"].get<std::string>())) {
+    return ::testing::AssertionFailure() << "lo > hi: " << j.dump();
+  }
+  return ::testing::AssertionSuccess();
+}
+
+TEST(VerifyCommand, ReportHasTheFieldsOfSpec9) {
+  const auto r = test::run_clm({"verify", std::string(CLM_DATA_DIR) + "/r400.json", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(is_enclosure(j["path"]["length"]));
+  EXPECT_EQ(j["path"]["pieces"], 4);
+  EXPECT_EQ(j["path"]["min_radius"], "400");
+  for (const char* k : {"area", "d_times_w", "area_minus_dw"}) EXPECT_TRUE(is_enclosure(j["corridor"][k])) << k;
+  EXPECT_EQ(j["corridor"]["overlap"], false);
+  EXPECT_EQ(j["plan"]["traversals"], 24);
+  for (const char* k : {"length", "lower_bound", "ratio", "wait_time"}) EXPECT_TRUE(is_enclosure(j["plan"][k])) << k;
+  EXPECT_EQ(j["spatial"]["gap_free"], false);  // plain CLM leaves inner-edge slivers
+  EXPECT_TRUE(is_enclosure(j["spatial"]["gap_area"]));
+  ASSERT_FALSE(j["spatial"]["gaps"].empty());
+  for (const auto& g : j["spatial"]["gaps"]) {
+    EXPECT_TRUE(g["witness"][0].is_string() && g["witness"][1].is_string());
+    EXPECT_TRUE(is_enclosure(g["area"]));
+    EXPECT_TRUE(is_enclosure(g["s_range"][0]) && is_enclosure(g["s_range"][1]));
+  }
+}
+
+TEST(VerifyCommand, CertifiedPlannerByFlagIsGapFree) {
+  const auto r = test::run_clm({"verify", std::string(CLM_DATA_DIR) + "/r400.json", "--planner", "clm-certified", "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["spatial"]["gap_free"], true);
+  EXPECT_EQ(j["plan"]["planner"], "clm-certified");
+}
+
+TEST(VerifyCommand, HandMadePlanFileIsVerified) {
+  // Two traversals 100 m apart cannot map a 1 km corridor.
+  const auto plan = test::write_temp_file("short_plan.json", R"({"legs": [
+      {"line": {"from": [0, -150], "to": [0, 150]}},
+      {"line": {"from": [0, 150], "to": [100, 150]}},
+      {"line": {"from": [100, 150], "to": [100, -150]}}]})");
+  const auto r = test::run_clm({"verify", std::string(CLM_DATA_DIR) + "/straight.json", "--plan", plan.string(), "--json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["spatial"]["gap_free"], false);
+  EXPECT_EQ(j["spatial"]["gaps"].size(), 1u);
+}
+
+TEST(VerifyCommand, BadInputExitsTwo) {
+  const auto r = test::run_clm({"verify", std::string(CLM_DATA_DIR) + "/r400.json", "--planner", "zigzag"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--planner"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  const auto s = test::run_clm({"verify", std::string(CLM_DATA_DIR) + "/r400.json", "--v-uav", "0"});
+  EXPECT_EQ(s.status, 2);
+  EXPECT_NE(s.err.find("--v-uav"), std::string::npos) << s.err;
+}
+
+}  // namespace
+}  // namespace clm
