@@ -1,5 +1,6 @@
 #include "app/command_line.h"
 
+#include "app/io/plan_io.h"
 #include "geometry/input_error.h"
 
 namespace po = boost::program_options;
@@ -49,6 +50,18 @@ ScenarioOverrides CommandLine::overrides() const {
     if (auto v = option(override_flag(field).substr(2))) out[field] = *v;
   }
   return out;
+}
+
+void add_scenario_inputs(CommandLine& cl, const std::string& plan_help) {
+  cl.add_option("plan", plan_help);
+  cl.add_flag("json", "print the report as JSON");
+  cl.add_scenario_overrides();
+}
+
+ScenarioInputs read_scenario_inputs(const CommandLine& cl) {
+  Scenario scenario = read_scenario_file(cl.positional(0), cl.overrides());
+  Plan plan = plan_from_file_or_planner(scenario, cl.option("plan"));
+  return {std::move(scenario), std::move(plan)};
 }
 
 }  // namespace clm::app

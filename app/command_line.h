@@ -3,6 +3,7 @@
 /// as exact text, flags, positional arguments, scenario-field overrides.
 
 #include "app/io/scenario_reader.h"
+#include "planner/plan.h"
 
 #include <boost/program_options.hpp>
 
@@ -38,5 +39,15 @@ class CommandLine {
   std::vector<std::string> positionals_;
   std::vector<std::string> override_fields_;
 };
+
+/// The inputs `clm plan` and `clm verify` share: the scenario (positional),
+/// `--plan FILE`, `--json` and the scenario-field overrides.
+void add_scenario_inputs(CommandLine& cl, const std::string& plan_help);
+
+struct ScenarioInputs {
+  Scenario scenario;
+  Plan plan;  ///< from --plan, else the scenario's planner's
+};
+ScenarioInputs read_scenario_inputs(const CommandLine& cl);
 
 }  // namespace clm::app

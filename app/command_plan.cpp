@@ -31,13 +31,9 @@ void print_plan_text(const Scenario& scenario, const PlanBounds& b, std::ostream
 int run_plan(const std::vector<std::string>& args, std::ostream& out) {
   CommandLine cl("clm plan SCENARIO [--plan FILE] [-o plan.json] [--json]", args);
   cl.add_option("output,o", "write the plan file here");
-  cl.add_option("plan", "read this plan file (checked exactly) instead of planning");
-  cl.add_flag("json", "print the report as JSON");
-  cl.add_scenario_overrides();
+  add_scenario_inputs(cl, "read this plan file (checked exactly) instead of planning");
   cl.parse(1);
-  const Scenario scenario = read_scenario_file(cl.positional(0), cl.overrides());
-  const auto plan_file = cl.option("plan");
-  const Plan plan = plan_from_file_or_planner(scenario, plan_file);
+  const auto [scenario, plan] = read_scenario_inputs(cl);
   const PlanBounds bounds = plan_bounds(plan, scenario);
   if (cl.flag("json")) {
     const nlohmann::json report = {

@@ -60,14 +60,10 @@ void print_verify_text(const Scenario& scenario, const AreaLemmaResult& lemma, c
 
 int run_verify(const std::vector<std::string>& args, std::ostream& out) {
   CommandLine cl("clm verify SCENARIO [--plan plan.json] [--spatial-only] [--json]", args);
-  cl.add_option("plan", "verify this plan file instead of the scenario's planner's plan");
-  cl.add_flag("spatial-only", "skip the temporal part");
-  cl.add_flag("json", "print the report as JSON");
-  cl.add_scenario_overrides();
+  add_scenario_inputs(cl, "verify this plan file instead of the scenario's planner's plan");
+  cl.add_flag("spatial-only", "skip the temporal part (the only part so far)");
   cl.parse(1);
-  const Scenario scenario = read_scenario_file(cl.positional(0), cl.overrides());
-  const auto plan_file = cl.option("plan");
-  const Plan plan = plan_from_file_or_planner(scenario, plan_file);
+  const auto [scenario, plan] = read_scenario_inputs(cl);
   const Corridor corridor(scenario.path, scenario.w);
   const AreaLemmaResult lemma = check_area_lemma(corridor);
   const PlanBounds bounds = plan_bounds(plan, scenario);

@@ -105,23 +105,21 @@ Interval& Interval::operator/=(const Interval& b) {
   return *this;
 }
 
+Interval Interval::unary(const Interval& a, int (*op)(mpfi_ptr, mpfi_srcptr)) {
+  Interval out;
+  op(out.value_, a.value_);
+  return out;
+}
+
 Interval operator-(const Interval& a) {
   Interval out;
   mpfi_neg(out.value_, a.value_);
   return out;
 }
 
-Interval sqrt(const Interval& a) {
-  Interval out;
-  mpfi_sqrt(out.value_, a.value_);
-  return out;
-}
+Interval sqrt(const Interval& a) { return Interval::unary(a, mpfi_sqrt); }
 
-Interval atan(const Interval& a) {
-  Interval out;
-  mpfi_atan(out.value_, a.value_);
-  return out;
-}
+Interval atan(const Interval& a) { return Interval::unary(a, mpfi_atan); }
 
 Interval atan2(const Interval& y, const Interval& x) {
   Interval out;
@@ -129,23 +127,11 @@ Interval atan2(const Interval& y, const Interval& x) {
   return out;
 }
 
-Interval tan(const Interval& a) {
-  Interval out;
-  mpfi_tan(out.value_, a.value_);
-  return out;
-}
+Interval tan(const Interval& a) { return Interval::unary(a, mpfi_tan); }
 
-Interval cos(const Interval& a) {
-  Interval out;
-  mpfi_cos(out.value_, a.value_);
-  return out;
-}
+Interval cos(const Interval& a) { return Interval::unary(a, mpfi_cos); }
 
-Interval sin(const Interval& a) {
-  Interval out;
-  mpfi_sin(out.value_, a.value_);
-  return out;
-}
+Interval sin(const Interval& a) { return Interval::unary(a, mpfi_sin); }
 
 Interval hull(const Interval& a, const Interval& b) {
   Interval out;

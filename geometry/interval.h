@@ -75,6 +75,9 @@ class Interval {
   mpfi_srcptr raw() const { return value_; }
 
  private:
+  /// op applied to a, rounded outward by MPFI.
+  static Interval unary(const Interval& a, int (*op)(mpfi_ptr, mpfi_srcptr));
+
   mpfi_t value_;
 };
 

@@ -66,27 +66,28 @@ Rational rational_length(const Vec2& v, const char* what) {
 
 }  // namespace
 
-Region footprint_square(const Point2& center, const Vec2& direction, const Rational& f) {
-  const Rational h = f / 2;
-  const Vec2 n = left_normal(direction);
-  Loop loop{center - h * direction - h * n, {}};
-  loop.line_to(center + h * direction - h * n);
-  loop.line_to(center + h * direction + h * n);
-  loop.line_to(center - h * direction + h * n);
-  loop.line_to(loop.start);
-  return Region::from_loop(loop);
-}
+namespace {
 
-Region line_swath(const Point2& a, const Point2& b, const Rational& f) {
-  const Rational length = rational_length(b - a, "line leg");
-  const Rational h = f / 2;
-  const Vec2 t = (1 / length) * (b - a), n = left_normal(t);
+/// The rectangle from a - h t to b + h t along unit t, 2h wide.
+Region oriented_rectangle(const Point2& a, const Point2& b, const Vec2& t, const Rational& h) {
+  const Vec2 n = left_normal(t);
   Loop loop{a - h * t - h * n, {}};
   loop.line_to(b + h * t - h * n);
   loop.line_to(b + h * t + h * n);
   loop.line_to(a - h * t + h * n);
   loop.line_to(loop.start);
   return Region::from_loop(loop);
+}
+
+}  // namespace
+
+Region footprint_square(const Point2& center, const Vec2& direction, const Rational& f) {
+  return oriented_rectangle(center, center, direction, f / 2);
+}
+
+Region line_swath(const Point2& a, const Point2& b, const Rational& f) {
+  const Rational length = rational_length(b - a, "line leg");
+  return oriented_rectangle(a, b, (1 / length) * (b - a), f / 2);
 }
 
 Region arc_swath(const Point2& center, const Point2& from, const Point2& to, bool ccw, const Rational& f) {
