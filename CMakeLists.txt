@@ -71,6 +71,9 @@ add_library(clm_proofs
   proofs/plan_bounds.cpp
   proofs/worst_case.cpp
   proofs/spatial_verifier.cpp
+  proofs/mapped_at_time.cpp
+  proofs/temporal_verifier.cpp
+  proofs/min_speed.cpp
 )
 target_include_directories(clm_proofs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(clm_proofs PUBLIC clm_planner PRIVATE clm_warnings)
@@ -95,6 +98,7 @@ add_executable(clm
   app/command_lemma.cpp
   app/command_plan.cpp
   app/command_verify.cpp
+  app/command_min_speed.cpp
   app/command_random_path.cpp
 )
 target_link_libraries(clm PRIVATE clm_io clm_proofs Boost::program_options clm_warnings)

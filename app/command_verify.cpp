@@ -7,6 +7,9 @@
 #include "proofs/area_lemma.h"
 #include "proofs/plan_bounds.h"
 #include "proofs/spatial_verifier.h"
+#include "proofs/temporal_verifier.h"
+#include "app/io/number_text.h"
+#include "geometry/input_error.h"
 
 namespace clm::app {
 
@@ -32,6 +35,36 @@ nlohmann::json spatial_json(const SpatialResult& r) {
   nlohmann::json out = {{"gap_free", certainty_json(r.gap_free)}, {"gap_area", interval_json(r.gap_area)}, {"gaps", gaps}};
   if (!r.reason.empty()) out["reason"] = r.reason;
   return out;
+}
+
+const char* status_name(TemporalStatus s) {
+  return s == TemporalStatus::complete ? "complete" : (s == TemporalStatus::failed ? "failed" : "undecided");
+}
+
+nlohmann::json temporal_json(const TemporalResult& r) {
+  nlohmann::json out = {{"status", status_name(r.status)},
+                        {"coverage_percent", interval_json(r.coverage_percent)},
+                        {"late_area", interval_json(r.late_area)},
+                        {"never_area", interval_json(r.never_area)},
+                        {"timely", certainty_json(r.timely)},
+                        {"first_failure", nullptr},
+                        {"chunks_evaluated", r.chunk_evaluations}};
+  if (r.first_failure) {
+    out["first_failure"] = {{"time", interval_json(r.first_failure->time)}, {"witness", point_json(r.first_failure->witness)}};
+  }
+  if (!r.reason.empty()) out["reason"] = r.reason;
+  return out;
+}
+
+void print_temporal_text(const TemporalResult& r, std::ostream& out) {
+  out << "temporal: " << status_name(r.status) << ", coverage in " << r.coverage_percent.text(9) << " %, late area in "
+      << r.late_area.text(9) << " m^2, never in " << r.never_area.text(9) << " m^2, timely: "
+      << (r.timely == Certainty::yes ? "yes" : (r.timely == Certainty::no ? "no" : "undecided")) << "\n";
+  if (r.first_failure) {
+    out << "  first failure at t in " << r.first_failure->time.text(9) << " s, point (" << to_exact_string(r.first_failure->witness.x)
+        << ", " << to_exact_string(r.first_failure->witness.y) << ")\n";
+  }
+  if (!r.reason.empty()) out << "  (" << r.reason << ")\n";
 }
 
 void print_verify_text(const Scenario& scenario, const AreaLemmaResult& lemma, const PlanBounds& bounds,
@@ -61,22 +94,32 @@ void print_verify_text(const Scenario& scenario, const AreaLemmaResult& lemma, c
 int run_verify(const std::vector<std::string>& args, std::ostream& out) {
   CommandLine cl("clm verify SCENARIO [--plan plan.json] [--spatial-only] [--json]", args);
   add_scenario_inputs(cl, "verify this plan file instead of the scenario's planner's plan");
-  cl.add_flag("spatial-only", "skip the temporal part (the only part so far)");
+  cl.add_flag("spatial-only", "skip the temporal part");
+  cl.add_option("tol", "largest width of the coverage-percent enclosure, percentage points (default 0.001)");
   cl.parse(1);
+  TemporalOptions options;
+  if (const auto tol = cl.option("tol")) {
+    options.tolerance_percent = parse_rational_text(*tol, "--tol");
+    if (options.tolerance_percent <= 0) throw InputError("--tol", "must be > 0");
+  }
   const auto [scenario, plan] = read_scenario_inputs(cl);
   const Corridor corridor(scenario.path, scenario.w);
   const AreaLemmaResult lemma = check_area_lemma(corridor);
   const PlanBounds bounds = plan_bounds(plan, scenario);
   const SpatialResult spatial = verify_spatial(corridor, plan, scenario.f);
+  std::optional<TemporalResult> temporal;
+  if (!cl.flag("spatial-only")) temporal = verify_temporal(corridor, plan, scenario, spatial, options);
   if (cl.flag("json")) {
-    const nlohmann::json report = {{"scenario", scenario.name},
-                                   {"path", path_report_json(scenario.path)},
-                                   {"corridor", corridor_json(lemma)},
-                                   {"plan", plan_report_json(plan, bounds)},
-                                   {"spatial", spatial_json(spatial)}};
+    nlohmann::json report = {{"scenario", scenario.name},
+                             {"path", path_report_json(scenario.path)},
+                             {"corridor", corridor_json(lemma)},
+                             {"plan", plan_report_json(plan, bounds)},
+                             {"spatial", spatial_json(spatial)}};
+    if (temporal) report["temporal"] = temporal_json(*temporal);
     out << report.dump(2) << "\n";
   } else {
     print_verify_text(scenario, lemma, bounds, spatial, out);
+    if (temporal) print_temporal_text(*temporal, out);
   }
   return 0;
 }

@@ -20,6 +20,10 @@ int run_plan(const std::vector<std::string>& args, std::ostream& out);
 /// verify report (SPEC 9): path, corridor, plan and spatial parts.
 int run_verify(const std::vector<std::string>& args, std::ostream& out);
 
+/// `clm min-speed SCENARIO [--tol 0.01] [--json]`: certified brackets of
+/// the least v_uav at which the plan is complete, and timely.
+int run_min_speed(const std::vector<std::string>& args, std::ostream& out);
+
 /// `clm random-path --seed S --pieces N --w W`: a seeded random path in P
 /// as a path file (the generator the tests and benchmarks use).
 int run_random_path(const std::vector<std::string>& args, std::ostream& out);

@@ -16,7 +16,8 @@ constexpr const char* kUsage =
     "commands:\n"
     "  lemma PATH --w W [--json]                   area lemma check of a path (or scenario) file\n"
     "  plan SCENARIO [-o plan.json] [--json]       plan (default: Conformal Lawn Mower) and its length bounds\n"
-    "  verify SCENARIO [--plan FILE] [--json]      exact spatial verification of a plan\n"
+    "  verify SCENARIO [--plan FILE] [--json]      exact spatial and temporal verification of a plan\n"
+    "  min-speed SCENARIO [--tol 0.01] [--json]    least UAV speed for complete / timely coverage\n"
     "  random-path --seed S --pieces N --w W       a seeded random path in P, as a path file\n";
 
 }  // namespace
@@ -39,6 +40,8 @@ int main(int argc, char** argv) {
       status = clm::app::run_plan(args, out);
     } else if (command == "verify") {
       status = clm::app::run_verify(args, out);
+    } else if (command == "min-speed") {
+      status = clm::app::run_min_speed(args, out);
     } else if (command == "random-path") {
       status = clm::app::run_random_path(args, out);
     } else {

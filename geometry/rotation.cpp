@@ -21,6 +21,8 @@ Rotation Rotation::quarter_turns(int k) {
 Interval Rotation::angle() const { return atan2(Interval(sin), Interval(cos)); }
 
 Rational simplest_rational_between(const Rational& lo, const Rational& hi) {
+  if (hi < 0) return -simplest_rational_between(-hi, -lo);
+  if (lo <= 0) return 0;
   // Classic recursion on the continued fraction: if an integer fits, take
   // the least one; otherwise both share the integer part a and the answer is
   // a + 1 / simplest(1 / (hi - a), 1 / (lo - a)).
@@ -61,6 +63,23 @@ Rational snap_tan_half(const Rational& degrees) {
   const Rational t = simplest_tan_half(degrees);
   if (t == 0) throw InputError("angle_deg", "turn is within the 1e-12 rad snapping tolerance of zero");
   return t;
+}
+
+Rotation rotation_bracket(const Interval& angle, bool below, const Rational& tolerance) {
+  // Quarter turns k (exact) plus a remainder r whose tan(r/2) lies in about
+  // [-0.42, 1], where tan is tame; then a rational tan(r'/2) on the asked side.
+  const Interval quarter = Interval::pi() / Interval(Rational(2));
+  const Rational k_q = (angle.lo_rational() / quarter.hi_rational());
+  Integer k = boost::multiprecision::numerator(k_q) / boost::multiprecision::denominator(k_q);
+  if (k < 0) k = 0;
+  const Interval r = angle - Interval(Rational(k)) * quarter;
+  // tan(x/2) has slope >= 1/2, so a step of tolerance/4 in t moves the angle
+  // by at most tolerance/2.
+  const Interval t = tan(r / Interval(Rational(2)));
+  const Rational step = tolerance / 4;
+  const Rational t_near = below ? simplest_rational_between(t.lo_rational() - step, t.lo_rational())
+                                : simplest_rational_between(t.hi_rational(), t.hi_rational() + step);
+  return Rotation::quarter_turns(static_cast<int>(k % 4)) * Rotation::from_tan_half(t_near);
 }
 
 Rotation snap_heading(const Rational& degrees) {

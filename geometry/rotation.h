@@ -33,8 +33,8 @@ struct Rotation {
 /// Largest angle error allowed when a decimal angle is snapped (SPEC 2).
 inline constexpr double kSnapToleranceRad = 1e-12;
 
-/// The simplest rational (least denominator, then least numerator) in the
-/// closed interval [lo, hi], 0 <= lo <= hi (continued fractions).
+/// The simplest rational (least denominator, then least magnitude) in the
+/// closed interval [lo, hi], lo <= hi (continued fractions).
 Rational simplest_rational_between(const Rational& lo, const Rational& hi);
 
 /// tan(theta/2) of least denominator with |theta' - theta| <= 1e-12 rad,
@@ -45,6 +45,11 @@ Rational snap_tan_half(const Rational& degrees);
 /// turn plus a remainder in [-45, 45] degrees, the remainder snapped by
 /// snap_tan_half, so the result is within 1e-12 rad of the request.
 Rotation snap_heading(const Rational& degrees);
+
+/// A rational rotation by an angle within `tolerance` (radians, > 0) of every
+/// value in `angle` (>= 0), no more than all of them (`below`) or no less than
+/// all of them: for bracketing transcendental positions on arcs.
+Rotation rotation_bracket(const Interval& angle, bool below, const Rational& tolerance);
 
 /// Degrees to radians, certified.
 Interval degrees_to_radians(const Rational& degrees);

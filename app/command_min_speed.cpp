@@ -1,0 +1,57 @@
+#include "app/command_line.h"
+#include "app/commands.h"
+#include "app/io/number_text.h"
+#include "app/io/report_json.h"
+#include "geometry/input_error.h"
+#include "proofs/min_speed.h"
+
+namespace clm::app {
+
+namespace {
+
+nlohmann::json bracket_json(const MinSpeedResult& r) {
+  if (!r.bracket) return nullptr;
+  return {{"lo", exact_json(r.bracket->lo)}, {"hi", exact_json(r.bracket->hi)}};
+}
+
+std::string bracket_text(const MinSpeedResult& r) {
+  if (!r.bracket) return "none (" + r.reason + ")";
+  std::string out = "fails at " + to_exact_string(r.bracket->lo) + " m/s, holds at " + to_exact_string(r.bracket->hi) + " m/s";
+  if (!r.reason.empty()) out += " (" + r.reason + ")";
+  return out;
+}
+
+}  // namespace
+
+int run_min_speed(const std::vector<std::string>& args, std::ostream& out) {
+  CommandLine cl("clm min-speed SCENARIO [--tol 0.01] [--json]", args);
+  cl.add_option("tol", "largest width hi - lo of each bracket, m/s (default 0.01)");
+  add_scenario_inputs(cl, "use this plan file instead of the scenario's planner's plan");
+  cl.parse(1);
+  Rational tolerance(1, 100);
+  if (const auto tol = cl.option("tol")) {
+    tolerance = parse_rational_text(*tol, "--tol");
+    if (tolerance <= 0) throw InputError("--tol", "must be > 0");
+  }
+  const auto [scenario, plan] = read_scenario_inputs(cl);
+  const Corridor corridor(scenario.path, scenario.w);
+  const SpatialResult spatial = verify_spatial(corridor, plan, scenario.f);
+  const MinSpeedResult complete = min_speed(corridor, plan, scenario, spatial, SpeedCriterion::complete, tolerance);
+  const MinSpeedResult timely = min_speed(corridor, plan, scenario, spatial, SpeedCriterion::timely, tolerance);
+  if (cl.flag("json")) {
+    nlohmann::json report = {{"scenario", scenario.name},
+                             {"planner", plan.planner},
+                             {"complete", bracket_json(complete)},
+                             {"timely", bracket_json(timely)},
+                             {"reason", complete.reason.empty() ? nlohmann::json(nullptr) : nlohmann::json(complete.reason)}};
+    if (!timely.reason.empty()) report["timely_reason"] = timely.reason;
+    out << report.dump(2) << "\n";
+  } else {
+    out << "scenario: " << scenario.name << " (planner " << plan.planner << ")\n";
+    out << "least complete speed: " << bracket_text(complete) << "\n";
+    out << "least timely speed:   " << bracket_text(timely) << "\n";
+  }
+  return 0;
+}
+
+}  // namespace clm::app

@@ -1,0 +1,101 @@
+#include "proofs/mapped_at_time.h"
+
+#include "geometry/quadratic_root.h"
+#include "geometry/rotation.h"
+#include "geometry/swath.h"
+
+namespace clm {
+
+namespace {
+
+/// Angle tolerance of the rational brackets of positions on arcs (radians).
+const Rational kBracketRadians(1, 1000000000000LL);
+
+Rational exact_length(const Vec2& v) { return *exact_sqrt(squared_length(v)); }
+
+Box grown(const Point2& a, const Point2& b, const Rational& margin) {
+  return {{std::min(a.x, b.x) - margin, std::min(a.y, b.y) - margin},
+          {std::max(a.x, b.x) + margin, std::max(a.y, b.y) + margin}};
+}
+
+/// Unit direction of travel at the start of a moving leg.
+Vec2 start_direction(const Leg& leg) {
+  if (const auto* line = std::get_if<LineLeg>(&leg)) return (1 / exact_length(line->to - line->from)) * (line->to - line->from);
+  const auto& arc = std::get<ArcLeg>(leg);
+  const Vec2 radial = arc.from - arc.center;
+  const Vec2 tangent = (1 / exact_length(radial)) * left_normal(radial);
+  return arc.ccw ? tangent : -tangent;
+}
+
+}  // namespace
+
+MappedAtTime::MappedAtTime(const Plan& plan, const Scenario& scenario)
+    : f_(scenario.f), v_(scenario.v_uav), timeline_(uav_timeline(plan, scenario)) {
+  std::optional<Vec2> first_direction;
+  for (std::size_t i = 0; i < plan.legs.size(); ++i) {
+    const Leg& leg = plan.legs[i];
+    if (std::holds_alternative<HoverLeg>(leg)) continue;
+    try {
+      if (const auto* line = std::get_if<LineLeg>(&leg)) {
+        legs_.push_back({leg, timeline_.legs[i].start, grown(line->from, line->to, f_), line_swath(line->from, line->to, f_)});
+      } else {
+        const auto& arc = std::get<ArcLeg>(leg);
+        const Rational reach = exact_sqrt(squared_length(arc.from - arc.center)).value_or(0) + f_;
+        legs_.push_back({leg, timeline_.legs[i].start, grown(arc.center, arc.center, reach),
+                         arc_swath(arc.center, arc.from, arc.to, arc.ccw, f_)});
+      }
+      if (!first_direction) first_direction = start_direction(leg);
+    } catch (const UnrepresentableSwath& e) {
+      throw UnrepresentableSwath("legs[" + std::to_string(i) + "]: " + e.what());
+    }
+  }
+  start_square_ = first_direction ? footprint_square(plan.start, *first_direction, f_) : Region();
+}
+
+std::optional<Region> MappedAtTime::partial(const MovingLeg& m, const Rational& q, bool below) const {
+  if (q <= 0) return std::nullopt;
+  if (const auto* line = std::get_if<LineLeg>(&m.leg)) {
+    const Rational length = exact_length(line->to - line->from);
+    if (q >= length) return m.full;
+    return line_swath(line->from, line->from + (q / length) * (line->to - line->from), f_);
+  }
+  const auto& arc = std::get<ArcLeg>(m.leg);
+  const Rational radius = exact_length(arc.from - arc.center);
+  const Interval total = arc_angle(arc);
+  Rational angle = q / radius;
+  if (below) {
+    if (angle >= total.hi_rational()) return m.full;
+    angle = std::min(angle, total.lo_rational());  // never past the true end
+  } else if (angle + kBracketRadians >= total.lo_rational()) {
+    return m.full;
+  }
+  const Rotation r = rotation_bracket(Interval(angle), below, kBracketRadians);
+  const Vec2 radial = (arc.ccw ? r : r.inverse()).apply(arc.from - arc.center);
+  const Point2 stop = arc.center + radial;
+  if (stop == arc.from) return std::nullopt;
+  return arc_swath(arc.center, arc.from, stop, arc.ccw, f_);
+}
+
+Region MappedAtTime::collect(const Rational& t, const Box& box, bool below) const {
+  std::vector<Region> parts = {start_square_};
+  for (const auto& m : legs_) {
+    if (!m.box.overlaps(box)) continue;
+    // Distance flown on this leg by t: at least v (t - start.hi), at most v (t - start.lo).
+    const Rational q = v_ * (t - (below ? m.start.hi_rational() : m.start.lo_rational()));
+    if (auto swath = partial(m, q, below)) parts.push_back(std::move(*swath));
+  }
+  return Region::join_all(parts);
+}
+
+Region MappedAtTime::at_most(const Rational& t, const Box& box) const { return collect(t, box, true); }
+Region MappedAtTime::at_least(const Rational& t, const Box& box) const { return collect(t, box, false); }
+
+Region MappedAtTime::eventually(const Box& box) const {
+  std::vector<Region> parts = {start_square_};
+  for (const auto& m : legs_) {
+    if (m.box.overlaps(box)) parts.push_back(m.full);
+  }
+  return Region::join_all(parts);
+}
+
+}  // namespace clm

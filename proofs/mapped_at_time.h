@@ -1,0 +1,52 @@
+#pragma once
+/// \file M(t), the union of footprints over [0, t] (SPEC 5), bracketed by
+/// exact regions: at_most(t) is inside M(t) and at_least(t) contains it, near
+/// a box. The UAV's position at a time is transcendental (arc legs, hovers
+/// released at deadline times), so each bracket stops the current leg at a
+/// rational point just behind or just ahead of the UAV (SPEC 5).
+
+#include "geometry/corridor.h"
+#include "planner/plan.h"
+#include "planner/scenario.h"
+#include "planner/timeline.h"
+
+#include <optional>
+#include <vector>
+
+namespace clm {
+
+class MappedAtTime {
+ public:
+  /// Throws UnrepresentableSwath (naming the leg) when a leg's swath is not
+  /// exactly representable.
+  MappedAtTime(const Plan& plan, const Scenario& scenario);
+
+  /// A region inside M(t), exact on the legs near `box` (others omitted).
+  Region at_most(const Rational& t, const Box& box) const;
+  /// A region containing M(t) within `box`.
+  Region at_least(const Rational& t, const Box& box) const;
+  /// M at the end of the plan, within `box`.
+  Region eventually(const Box& box) const;
+
+  const UavTimeline& timeline() const { return timeline_; }
+
+ private:
+  struct MovingLeg {
+    Leg leg;
+    Interval start;
+    Box box;
+    Region full;
+  };
+  /// The swath of leg i flown for a distance q (clipped), stopping at a
+  /// rational point behind (below) or ahead of the true one.
+  std::optional<Region> partial(const MovingLeg& leg, const Rational& q, bool below) const;
+  Region collect(const Rational& t, const Box& box, bool below) const;
+
+  Rational f_;
+  Rational v_;
+  UavTimeline timeline_;
+  std::vector<MovingLeg> legs_;
+  Region start_square_;
+};
+
+}  // namespace clm

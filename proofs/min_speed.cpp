@@ -1,0 +1,73 @@
+#include "proofs/min_speed.h"
+
+
+namespace clm {
+
+namespace {
+
+/// The verdict at speed v: yes (holds), no (fails) or undecided.
+Certainty verdict(const Corridor& corridor, const Plan& plan, Scenario scenario, const SpatialResult& spatial,
+                  SpeedCriterion criterion, const Rational& v) {
+  scenario.v_uav = v;
+  TemporalOptions options;
+  options.status_only = true;
+  const TemporalResult r = verify_temporal(corridor, plan, scenario, spatial, options);
+  if (criterion == SpeedCriterion::timely) return r.timely;
+  if (r.status == TemporalStatus::complete) return Certainty::yes;
+  return r.status == TemporalStatus::failed ? Certainty::no : Certainty::undecided;
+}
+
+}  // namespace
+
+MinSpeedResult min_speed(const Corridor& corridor, const Plan& plan, const Scenario& scenario,
+                         const SpatialResult& spatial, SpeedCriterion criterion, const Rational& tolerance) {
+  MinSpeedResult out;
+  if (criterion == SpeedCriterion::complete && spatial.gap_free != Certainty::yes) {
+    out.reason = spatial.gap_free == Certainty::no ? "the plan has spatial gaps: no speed makes it complete"
+                                                   : "spatial part undecided: " + spatial.reason;
+    return out;
+  }
+  const auto check = [&](const Rational& v) {
+    ++out.verifications;
+    return verdict(corridor, plan, scenario, spatial, criterion, v);
+  };
+  // Start from the paper's bounds (w/f) v_gv and 2 (w/f) v_gv and widen.
+  Rational lo = scenario.w / scenario.f * scenario.v_gv / 2, hi = 2 * scenario.w / scenario.f * scenario.v_gv;
+  const Rational ceiling = 64 * scenario.w / scenario.f * scenario.v_gv;
+  Certainty at_hi = check(hi);
+  while (at_hi == Certainty::no && hi < ceiling) {
+    lo = hi;
+    hi *= 2;
+    at_hi = check(hi);
+  }
+  if (at_hi != Certainty::yes) {
+    out.reason = at_hi == Certainty::no ? "fails at every speed up to 64 (w/f) v_gv" : "undecided at " + to_exact_string(hi) + " m/s";
+    return out;
+  }
+  Certainty at_lo = check(lo);
+  while (at_lo == Certainty::yes && lo > scenario.v_gv / 64) {
+    hi = lo;
+    lo /= 2;
+    at_lo = check(lo);
+  }
+  if (at_lo != Certainty::no) {
+    out.reason = at_lo == Certainty::yes ? "holds even at v_gv / 64" : "undecided at " + to_exact_string(lo) + " m/s";
+    return out;
+  }
+  while (hi - lo > tolerance) {
+    const Rational mid = (lo + hi) / 2;
+    const Certainty at_mid = check(mid);
+    if (at_mid == Certainty::yes) {
+      hi = mid;
+    } else if (at_mid == Certainty::no) {
+      lo = mid;
+    } else {
+      out.reason = "undecided at " + to_exact_string(mid) + " m/s; bracket left wider than asked";
+      break;
+    }
+  }
+  out.bracket = SpeedBracket{lo, hi};
+  return out;
+}
+
+}  // namespace clm

@@ -1,0 +1,35 @@
+#pragma once
+/// \file The least UAV speed at which a fixed plan is complete, or timely
+/// (SPEC 8 min-speed), bracketed by certified verdicts.
+///
+/// Why bisection is sound: for a fixed plan, raising v_uav never delays the
+/// UAV. Each moving leg takes less time, and a hover ends at the later of the
+/// arrival and the release time t0 + (s - H)/v_gv, which does not depend on
+/// v_uav; so by induction every leg starts and ends no later, M(t) only grows,
+/// and a point mapped in time at v is mapped in time at every v' > v.
+
+#include "proofs/temporal_verifier.h"
+
+namespace clm {
+
+enum class SpeedCriterion { complete, timely };
+
+struct SpeedBracket {
+  Rational lo;  ///< the criterion certainly fails at lo
+  Rational hi;  ///< and certainly holds at hi
+};
+
+struct MinSpeedResult {
+  std::optional<SpeedBracket> bracket;
+  std::string reason;  ///< why there is no bracket
+  std::size_t verifications = 0;
+};
+
+/// Bisection on v_uav between a speed that fails and one that holds, until
+/// hi - lo <= tolerance. No bracket when the plan has spatial gaps (complete
+/// is then impossible), when no speed up to 64 (w/f) v_gv holds, or when a
+/// verdict stays undecided.
+MinSpeedResult min_speed(const Corridor& corridor, const Plan& plan, const Scenario& scenario,
+                         const SpatialResult& spatial, SpeedCriterion criterion, const Rational& tolerance);
+
+}  // namespace clm
