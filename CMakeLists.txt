@@ -117,6 +117,7 @@ if(CLM_BUILD_TESTS)
     tests/planner/clm_planner_test.cpp
     tests/proofs/worst_case_test.cpp
     tests/proofs/spatial_verifier_test.cpp
+    tests/proofs/temporal_verifier_test.cpp
     tests/app/bad_input_test.cpp
     tests/app/plan_file_test.cpp
     tests/app/verify_command_test.cpp

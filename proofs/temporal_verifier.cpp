@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <map>
+#include <memory>
 
 namespace clm {
 
@@ -18,6 +19,8 @@ struct Chunk {
   Interval late_lo;  ///< area certainly late
   Interval late_hi;  ///< area possibly late
   std::optional<Point2> late_witness;
+  /// The chunk's eventually-mapped part (kept so that halves start from it).
+  std::shared_ptr<const Region> eventually;
   double width() const { return late_hi.approx() - late_lo.approx(); }
 };
 
@@ -32,15 +35,22 @@ class ChunkEvaluator {
   void evaluate(Chunk& c) const {
     const Path& path = corridor_.path();
     const Box box = sweep_box(path, corridor_.w(), c.piece, c.from_at, c.to_at);
-    Region chunk = sweep_of_piece(path, corridor_.w(), c.piece, c.from_at, c.to_at);
-    // Points of earlier pieces expire earlier: they belong to those chunks.
-    std::vector<Region> earlier;
-    for (std::size_t j = 0; j + 1 < c.piece; ++j) {
-      if (sweep_box(path, corridor_.w(), j, 0, path.at_limit(j)).overlaps(box)) earlier.push_back(corridor_.piece_region(j));
+    const Region span = sweep_of_piece(path, corridor_.w(), c.piece, c.from_at, c.to_at);
+    if (c.eventually) {
+      // A half of a chunk already evaluated: its part of the parent's.
+      c.eventually = std::make_shared<const Region>(span.intersected(*c.eventually));
+    } else {
+      // Points of earlier pieces expire earlier: they belong to those chunks.
+      Region chunk = span;
+      std::vector<Region> earlier;
+      for (std::size_t j = 0; j + 1 < c.piece; ++j) {
+        if (sweep_box(path, corridor_.w(), j, 0, path.at_limit(j)).overlaps(box)) earlier.push_back(corridor_.piece_region(j));
+      }
+      if (!earlier.empty()) chunk = chunk.minus(Region::join_all(earlier));
+      // Only points mapped at some time can be late; the others are gaps.
+      c.eventually = std::make_shared<const Region>(chunk.intersected(mapped_.eventually(box)));
     }
-    if (!earlier.empty()) chunk = chunk.minus(Region::join_all(earlier));
-    // Only points mapped at some time can be late; the others are gaps.
-    const Region eventually = chunk.intersected(mapped_.eventually(box));
+    const Region& eventually = *c.eventually;
     const Rational t_a = expiry(path.arc_length_at({c.piece, c.from_at})).lo_rational();
     const Rational t_b = expiry(path.arc_length_at({c.piece, c.to_at})).hi_rational();
     const Region possibly_late = eventually.minus(mapped_.at_most(t_a, box));
@@ -68,7 +78,7 @@ std::vector<Chunk> initial_chunks(const Path& path, const Rational& f) {
     const double length = path.piece_length(i).approx();
     const auto parts = static_cast<long>(std::max(1.0, std::ceil(length / (f.convert_to<double>() / 2))));
     const Rational& limit = path.at_limit(i);
-    for (long k = 0; k < parts; ++k) out.push_back({i, limit * Rational(k, parts), limit * Rational(k + 1, parts), {}, {}, {}});
+    for (long k = 0; k < parts; ++k) out.push_back({i, limit * Rational(k, parts), limit * Rational(k + 1, parts), {}, {}, {}, {}});
   }
   return out;
 }

@@ -16,7 +16,7 @@ struct TemporalOptions {
   /// Largest width of the coverage-percent enclosure, percentage points.
   Rational tolerance_percent{1, 1000};
   /// Most corridor chunks evaluated before giving up ("undecided").
-  std::size_t max_chunk_evaluations = 4000;
+  std::size_t max_chunk_evaluations = 1500;
   /// Stop as soon as the status is certain, without narrowing the coverage
   /// enclosure (for speed searches).
   bool status_only = false;

@@ -22,7 +22,8 @@ namespace {
 }
 
 TEST(VerifyCommand, ReportHasTheFieldsOfSpec9) {
-  const auto r = test::run_clm({"verify", std::string(CLM_DATA_DIR) + "/r400.json", "--json"});
+  // At 60 m/s the UAV is far ahead: the temporal part is decided at once.
+  const auto r = test::run_clm({"verify", std::string(CLM_DATA_DIR) + "/r400.json", "--v-uav", "60", "--json"});
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(is_enclosure(j["path"]["length"]));
@@ -40,14 +41,26 @@ TEST(VerifyCommand, ReportHasTheFieldsOfSpec9) {
     EXPECT_TRUE(is_enclosure(g["area"]));
     EXPECT_TRUE(is_enclosure(g["s_range"][0]) && is_enclosure(g["s_range"][1]));
   }
+  const auto& t = j["temporal"];
+  EXPECT_EQ(t["status"], "failed");  // the gaps are never mapped
+  EXPECT_EQ(t["timely"], true);      // but nothing is mapped late
+  for (const char* k : {"coverage_percent", "late_area", "never_area"}) EXPECT_TRUE(is_enclosure(t[k])) << k;
+  EXPECT_EQ(t["late_area"]["hi"], "0");
+  EXPECT_EQ(t["never_area"]["lo"], j["spatial"]["gap_area"]["lo"]);
+  EXPECT_TRUE(t["first_failure"].is_object());
+  EXPECT_TRUE(is_enclosure(t["first_failure"]["time"]));
 }
 
 TEST(VerifyCommand, CertifiedPlannerByFlagIsGapFree) {
-  const auto r = test::run_clm({"verify", std::string(CLM_DATA_DIR) + "/r400.json", "--planner", "clm-certified", "--json"});
+  const auto r = test::run_clm(
+      {"verify", std::string(CLM_DATA_DIR) + "/r400.json", "--planner", "clm-certified", "--v-uav", "60", "--json"});
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["spatial"]["gap_free"], true);
   EXPECT_EQ(j["plan"]["planner"], "clm-certified");
+  EXPECT_EQ(j["temporal"]["status"], "complete");
+  EXPECT_EQ(j["temporal"]["coverage_percent"]["lo"], "100");
+  EXPECT_TRUE(j["temporal"]["first_failure"].is_null());
 }
 
 TEST(VerifyCommand, HandMadePlanFileIsVerified) {
@@ -56,11 +69,13 @@ TEST(VerifyCommand, HandMadePlanFileIsVerified) {
       {"line": {"from": [0, -150], "to": [0, 150]}},
       {"line": {"from": [0, 150], "to": [100, 150]}},
       {"line": {"from": [100, 150], "to": [100, -150]}}]})");
-  const auto r = test::run_clm({"verify", std::string(CLM_DATA_DIR) + "/straight.json", "--plan", plan.string(), "--json"});
+  const auto r = test::run_clm(
+      {"verify", std::string(CLM_DATA_DIR) + "/straight.json", "--plan", plan.string(), "--spatial-only", "--json"});
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["spatial"]["gap_free"], false);
   EXPECT_EQ(j["spatial"]["gaps"].size(), 1u);
+  EXPECT_FALSE(j.contains("temporal"));
 }
 
 TEST(VerifyCommand, BadInputExitsTwo) {

@@ -1,0 +1,159 @@
+#include "planner/clm_planner.h"
+#include "planner/planner.h"
+#include "planner/timeline.h"
+#include "proofs/min_speed.h"
+#include "proofs/temporal_verifier.h"
+#include "test_data.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace clm {
+namespace {
+
+Scenario straight_scenario(const Rational& w, const Rational& f, const Rational& v_uav, int periods) {
+  return Scenario{"straight", Path({0, 0}, {1, 0}, {LinePiece{f * periods}}), w, f, 5, v_uav, 0, std::nullopt, "clm",
+                  Side::right};
+}
+
+TemporalResult verify_at(const Scenario& sc, const Plan& plan, TemporalOptions options = {}) {
+  const Corridor corridor(sc.path, sc.w);
+  return verify_temporal(corridor, plan, sc, verify_spatial(corridor, plan, sc.f), options);
+}
+
+/// First time the footprint covers x, straight from the plan (line and hover
+/// legs, exact times): nullopt if never. Independent of the region code.
+std::optional<Rational> first_cover_time(const Plan& plan, const Scenario& sc, const Point2& x) {
+  const UavTimeline timeline = uav_timeline(plan, sc);
+  const Rational h = sc.f / 2;
+  std::optional<Rational> best;
+  for (std::size_t i = 0; i < plan.legs.size(); ++i) {
+    const auto* line = std::get_if<LineLeg>(&plan.legs[i]);
+    if (line == nullptr) continue;
+    const Rational length = boost::multiprecision::sqrt(boost::multiprecision::numerator(squared_length(line->to - line->from)));
+    const Vec2 t = (1 / length) * (line->to - line->from), n = left_normal(t);
+    if (abs(dot(n, x - line->from)) > h) continue;
+    const Rational along = dot(t, x - line->from);
+    const Rational start = timeline.legs[i].start.lo_rational();
+    const Rational enter = start + std::max(Rational(0), Rational(along - h)) / sc.v_uav;
+    const Rational leave = start + std::min(length, Rational(along + h)) / sc.v_uav;
+    if (enter <= leave && (!best || enter < *best)) best = enter;
+  }
+  return best;
+}
+
+/// Straight path, w/f > 2: strip k is last mapped at its end-side edge next
+/// to s = k f - f/2, when traversal k ends at (k w + w - f)/v_uav, and it
+/// expires at t0 + (k f - f/2)/v_gv = (k f + f/2)/v_gv. The ratio is largest at
+/// k = 1, so the least speed is v_gv * max(2 (2w - f)/(3f), (w - f)/f).
+/// Derivation: proofs/straight_min_speed.md.
+Rational straight_least_speed(const Rational& w, const Rational& f, const Rational& v_gv) {
+  return v_gv * std::max(Rational(2 * (2 * w - f) / (3 * f)), Rational((w - f) / f));
+}
+
+TEST(TemporalVerifier, StraightLeastSpeedMatchesTheClosedForm) {
+  for (const auto& [w, f] : {std::pair<Rational, Rational>{400, 100}, {300, 100}, {500, 80}}) {
+    const Scenario sc = straight_scenario(w, f, 25, 12);
+    const Plan plan = ClmPlanner().plan(sc);
+    const Corridor corridor(sc.path, sc.w);
+    const SpatialResult spatial = verify_spatial(corridor, plan, sc.f);
+    const Rational expected = straight_least_speed(w, f, 5);
+    const MinSpeedResult r = min_speed(corridor, plan, sc, spatial, SpeedCriterion::complete, Rational(1, 50));
+    ASSERT_TRUE(r.bracket.has_value()) << r.reason;
+    EXPECT_LT(r.bracket->lo, expected) << to_exact_string(w) << "/" << to_exact_string(f);
+    EXPECT_GE(r.bracket->hi, expected) << to_exact_string(w) << "/" << to_exact_string(f);
+    EXPECT_LE(r.bracket->hi - r.bracket->lo, Rational(1, 50));
+  }
+}
+
+TEST(TemporalVerifier, BruteForceSamplesAgreeWithTheLateArea) {
+  const Scenario sc = straight_scenario(400, 100, 20, 12);  // 20 < 70/3: late points
+  const Plan plan = ClmPlanner().plan(sc);
+  TemporalOptions options;
+  options.tolerance_percent = Rational(1, 10);
+  const TemporalResult r = verify_at(sc, plan, options);
+  ASSERT_EQ(r.status, TemporalStatus::failed);
+  const std::uint64_t seed = 7;
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int> along(0, 1200 * 64), across(-200 * 64, 200 * 64);
+  const int samples = 3000;
+  int late = 0;
+  for (int i = 0; i < samples; ++i) {
+    const Point2 x{Rational(along(rng), 64), Rational(across(rng), 64)};
+    const Rational expiry = sc.f / sc.v_gv + x.x / sc.v_gv;
+    const auto cover = first_cover_time(plan, sc, x);
+    ASSERT_TRUE(cover.has_value()) << "straight CLM maps every point";
+    if (*cover > expiry) ++late;
+  }
+  const double p = static_cast<double>(late) / samples;
+  const double sigma = std::sqrt(std::max(p * (1 - p), 1e-4) / samples);
+  const double area = 1200.0 * 400.0;
+  EXPECT_GT(late, 0);
+  EXPECT_GE(p + 4 * sigma, r.late_area.lo_rational().convert_to<double>() / area) << "seed " << seed;
+  EXPECT_LE(p - 4 * sigma, r.late_area.hi_rational().convert_to<double>() / area) << "seed " << seed;
+}
+
+TEST(TemporalVerifier, FailureWitnessIsOnTheDeadlineAndUnmappedThen) {
+  const Scenario sc = straight_scenario(400, 100, 20, 12);
+  const Plan plan = ClmPlanner().plan(sc);
+  TemporalOptions options;
+  options.status_only = true;
+  const TemporalResult r = verify_at(sc, plan, options);
+  ASSERT_TRUE(r.first_failure.has_value());
+  const Point2& x = r.first_failure->witness;
+  // On a straight path along x from 0, the deadline at time t is the line
+  // x = v_gv (t - t0): the witness lies on it at the reported time ...
+  EXPECT_TRUE(r.first_failure->time.contains(sc.f / sc.v_gv + x.x / sc.v_gv));
+  EXPECT_TRUE(x.y >= -200 && x.y <= 200);
+  // ... and the footprint first reaches it later.
+  const auto cover = first_cover_time(plan, sc, x);
+  ASSERT_TRUE(cover.has_value());
+  EXPECT_GT(*cover, r.first_failure->time.hi_rational());
+}
+
+TEST(TemporalVerifier, CoverageDoesNotDecreaseWithSpeed) {
+  Scenario sc = straight_scenario(400, 100, 18, 12);
+  const Plan plan = ClmPlanner().plan(sc);
+  TemporalOptions options;
+  options.tolerance_percent = Rational(1, 2);
+  std::optional<Interval> previous;
+  for (int v : {16, 19, 22, 25, 28}) {
+    sc.v_uav = v;
+    const Interval c = verify_at(sc, plan, options).coverage_percent;
+    if (previous) EXPECT_FALSE(c.is_certainly_less_than(*previous)) << v << " m/s: " << c.text();
+    previous = c;
+  }
+  EXPECT_TRUE(previous->contains(100));
+}
+
+TEST(TemporalVerifier, FarAheadIsCompleteAndGapsAreNeverComplete) {
+  for (const char* name : {"r400", "spiral"}) {
+    Scenario sc = test::load_scenario(std::string(CLM_DATA_DIR) + "/" + name + ".json");
+    sc.v_uav = 60;
+    const TemporalResult plain = verify_at(sc, ClmPlanner().plan(sc));
+    EXPECT_EQ(plain.status, TemporalStatus::failed) << name;  // its gaps are never mapped
+    EXPECT_EQ(plain.timely, Certainty::yes) << name;
+    EXPECT_TRUE(plain.late_area.contains(0));
+    EXPECT_EQ(verify_at(sc, make_planner("clm-certified")->plan(sc)).status, TemporalStatus::complete) << name;
+  }
+}
+
+/// Theorem 3 in the exact model, for the gap-free planner: complete at
+/// 2 (w/f) v_gv, failing below (w/f) v_gv, on every data/ scenario.
+TEST(Theorem3, ClmCertifiedOnEveryScenario) {
+  for (const auto& file : test::scenario_files()) {
+    Scenario sc = test::load_scenario(file);
+    const Plan plan = make_planner("clm-certified")->plan(sc);
+    TemporalOptions options;
+    options.status_only = true;
+    sc.v_uav = 2 * sc.w / sc.f * sc.v_gv;
+    EXPECT_EQ(verify_at(sc, plan, options).status, TemporalStatus::complete) << sc.name;
+    sc.v_uav = sc.w / sc.f * sc.v_gv * Rational(9, 10);
+    EXPECT_EQ(verify_at(sc, plan, options).status, TemporalStatus::failed) << sc.name;
+  }
+}
+
+}  // namespace
+}  // namespace clm
