@@ -99,9 +99,11 @@ add_executable(clm
   app/command_plan.cpp
   app/command_verify.cpp
   app/command_min_speed.cpp
+  app/command_sweep.cpp
   app/command_random_path.cpp
 )
-target_link_libraries(clm PRIVATE clm_io clm_proofs Boost::program_options clm_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(clm PRIVATE clm_io clm_proofs Boost::program_options Threads::Threads clm_warnings)
 
 if(CLM_BUILD_TESTS)
   enable_testing()
@@ -121,6 +123,7 @@ if(CLM_BUILD_TESTS)
     tests/app/bad_input_test.cpp
     tests/app/plan_file_test.cpp
     tests/app/verify_command_test.cpp
+    tests/app/sweep_command_test.cpp
   )
   target_compile_definitions(clm_tests PRIVATE
     CLM_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -140,4 +143,7 @@ if(CLM_BUILD_BENCHMARKS)
   add_executable(bench_spatial benchmarks/bench_spatial.cpp)
   target_compile_definitions(bench_spatial PRIVATE CLM_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   target_link_libraries(bench_spatial PRIVATE clm_io benchmark::benchmark clm_warnings)
+  add_executable(bench_temporal benchmarks/bench_temporal.cpp)
+  target_compile_definitions(bench_temporal PRIVATE CLM_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  target_link_libraries(bench_temporal PRIVATE clm_io benchmark::benchmark clm_warnings)
 endif()

@@ -24,6 +24,12 @@ int run_verify(const std::vector<std::string>& args, std::ostream& out);
 /// the least v_uav at which the plan is complete, and timely.
 int run_min_speed(const std::vector<std::string>& args, std::ostream& out);
 
+/// `clm sweep SCENARIO... --speeds FROM:TO:STEP [--jobs N] [--shard i/n]`:
+/// the paper's Tables I and II as CSV (or JSON), progress on stderr.
+int run_sweep(const std::vector<std::string>& args, std::ostream& out);
+/// `clm sweep-merge SHARD.json...`: the tables of several sweep shards.
+int run_sweep_merge(const std::vector<std::string>& args, std::ostream& out);
+
 /// `clm random-path --seed S --pieces N --w W`: a seeded random path in P
 /// as a path file (the generator the tests and benchmarks use).
 int run_random_path(const std::vector<std::string>& args, std::ostream& out);

@@ -18,6 +18,8 @@ constexpr const char* kUsage =
     "  plan SCENARIO [-o plan.json] [--json]       plan (default: Conformal Lawn Mower) and its length bounds\n"
     "  verify SCENARIO [--plan FILE] [--json]      exact spatial and temporal verification of a plan\n"
     "  min-speed SCENARIO [--tol 0.01] [--json]    least UAV speed for complete / timely coverage\n"
+    "  sweep SCENARIO... --speeds 20:30:1 [--jobs N] [--shard i/n] [--json]   Tables I and II\n"
+    "  sweep-merge SHARD.json... [--json]          merge sweep shards\n"
     "  random-path --seed S --pieces N --w W       a seeded random path in P, as a path file\n";
 
 }  // namespace
@@ -42,6 +44,10 @@ int main(int argc, char** argv) {
       status = clm::app::run_verify(args, out);
     } else if (command == "min-speed") {
       status = clm::app::run_min_speed(args, out);
+    } else if (command == "sweep") {
+      status = clm::app::run_sweep(args, out);
+    } else if (command == "sweep-merge") {
+      status = clm::app::run_sweep_merge(args, out);
     } else if (command == "random-path") {
       status = clm::app::run_random_path(args, out);
     } else {

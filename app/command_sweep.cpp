@@ -1,0 +1,207 @@
+/// \file `clm sweep` and `clm sweep-merge`: the paper's Tables I and II over
+/// a grid of UAV speeds, in threads or in shards on many machines.
+
+#include "app/command_line.h"
+#include "app/commands.h"
+#include "app/io/json_document.h"
+#include "app/io/number_text.h"
+#include "app/io/report_json.h"
+#include "app/io/scenario_reader.h"
+#include "geometry/input_error.h"
+#include "planner/planner.h"
+#include "proofs/temporal_verifier.h"
+
+#include <algorithm>
+#include <atomic>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <thread>
+
+namespace clm::app {
+
+namespace {
+
+struct Task {
+  std::size_t index;
+  std::string file;
+  Rational v_uav;
+};
+
+std::vector<Rational> parse_speeds(const std::string& text) {
+  const auto first = text.find(':'), second = text.rfind(':');
+  if (first == std::string::npos || first == second) throw InputError("--speeds", "must be FROM:TO:STEP, e.g. 20:30:1");
+  const Rational from = parse_rational_text(text.substr(0, first), "--speeds");
+  const Rational to = parse_rational_text(text.substr(first + 1, second - first - 1), "--speeds");
+  const Rational step = parse_rational_text(text.substr(second + 1), "--speeds");
+  if (from <= 0 || step <= 0 || to < from) throw InputError("--speeds", "needs 0 < FROM <= TO and STEP > 0");
+  if ((to - from) / step > 1000) throw InputError("--speeds", "at most 1001 speeds");
+  std::vector<Rational> out;
+  for (Rational v = from; v <= to; v += step) out.push_back(v);
+  return out;
+}
+
+std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  const auto whole = [&](const std::string& part) {
+    const Rational q = parse_rational_text(part, "--shard");
+    if (boost::multiprecision::denominator(q) != 1 || q < 0 || q > 100000) throw InputError("--shard", "must be i/n with whole i, n");
+    return boost::multiprecision::numerator(q).convert_to<std::size_t>();
+  };
+  if (slash == std::string::npos) throw InputError("--shard", "must be i/n, 0 <= i < n");
+  const std::size_t i = whole(text.substr(0, slash)), n = whole(text.substr(slash + 1));
+  if (n == 0 || i >= n) throw InputError("--shard", "must be i/n, 0 <= i < n");
+  return {i, n};
+}
+
+/// One row of Table I: distance flown and coverage at one speed.
+nlohmann::json run_task(const Task& task, const ScenarioOverrides& overrides, const TemporalOptions& options) {
+  ScenarioOverrides with_speed = overrides;
+  with_speed["v_uav"] = to_exact_string(task.v_uav);
+  const Scenario scenario = read_scenario_file(task.file, with_speed);
+  const Plan plan = make_planner(scenario.planner)->plan(scenario);
+  const Corridor corridor(scenario.path, scenario.w);
+  const SpatialResult spatial = verify_spatial(corridor, plan, scenario.f);
+  const TemporalResult t = verify_temporal(corridor, plan, scenario, spatial, options);
+  const char* status = t.status == TemporalStatus::complete ? "complete" : (t.status == TemporalStatus::failed ? "failed" : "undecided");
+  return {{"index", task.index},
+          {"scenario", scenario.name},
+          {"planner", plan.planner},
+          {"v_uav", exact_json(task.v_uav)},
+          {"distance", interval_json(plan_length(plan))},
+          {"coverage_percent", interval_json(t.coverage_percent)},
+          {"status", status},
+          {"timely", certainty_json(t.timely)},
+          {"gap_free", certainty_json(spatial.gap_free)}};
+}
+
+void print_progress(std::size_t done, std::size_t total) {
+  const std::size_t width = 30, filled = total == 0 ? width : done * width / total;
+  std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, '.') << "] " << done << "/" << total
+            << (done == total ? "\n" : "") << std::flush;
+}
+
+/// Table II: per scenario, the least grid speed at which the plan is complete.
+nlohmann::json least_speeds(const nlohmann::json& rows) {
+  std::map<std::string, std::pair<std::optional<Rational>, std::optional<Rational>>> least;  // complete, timely
+  for (const auto& row : rows) {
+    auto& [complete, timely] = least[row["scenario"].get<std::string>()];
+    const Rational v = parse_rational_text(row["v_uav"].get<std::string>(), "v_uav");
+    if (row["status"] == "complete" && (!complete || v < *complete)) complete = v;
+    if (row["timely"] == true && (!timely || v < *timely)) timely = v;
+  }
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& [name, speeds] : least) {
+    out.push_back({{"scenario", name},
+                   {"least_complete_speed", speeds.first ? exact_json(*speeds.first) : nlohmann::json(nullptr)},
+                   {"least_timely_speed", speeds.second ? exact_json(*speeds.second) : nlohmann::json(nullptr)}});
+  }
+  return out;
+}
+
+void write_tables(nlohmann::json rows, bool json, std::ostream& out) {
+  std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a["index"] < b["index"]; });
+  if (json) {
+    out << nlohmann::json{{"rows", rows}, {"least_speeds", least_speeds(rows)}}.dump(2) << "\n";
+    return;
+  }
+  out << "scenario,planner,v_uav,distance_lo,distance_hi,coverage_lo,coverage_hi,status,timely,gap_free\n";
+  for (const auto& r : rows) {
+    out << r["scenario"].get<std::string>() << "," << r["planner"].get<std::string>() << "," << r["v_uav"].get<std::string>()
+        << "," << r["distance"]["lo"].get<std::string>() << "," << r["distance"]["hi"].get<std::string>() << ","
+        << r["coverage_percent"]["lo"].get<std::string>() << "," << r["coverage_percent"]["hi"].get<std::string>() << ","
+        << r["status"].get<std::string>() << "," << r["timely"].dump() << "," << r["gap_free"].dump() << "\n";
+  }
+  out << "\nscenario,least_complete_speed,least_timely_speed\n";
+  for (const auto& r : least_speeds(rows)) {
+    out << r["scenario"].get<std::string>() << "," << (r["least_complete_speed"].is_null() ? "none" : r["least_complete_speed"].get<std::string>())
+        << "," << (r["least_timely_speed"].is_null() ? "none" : r["least_timely_speed"].get<std::string>()) << "\n";
+  }
+}
+
+}  // namespace
+
+int run_sweep(const std::vector<std::string>& args, std::ostream& out) {
+  CommandLine cl("clm sweep SCENARIO... --speeds FROM:TO:STEP [--jobs N] [--shard i/n] [--json]", args);
+  cl.add_option("speeds", "UAV speeds FROM:TO:STEP in m/s (exact)");
+  cl.add_option("jobs", "worker threads (default 1)");
+  cl.add_option("shard", "run only task k with k mod n = i (merge shards with clm sweep-merge)");
+  cl.add_option("tol", "coverage enclosure width, percentage points (default 0.01)");
+  cl.add_flag("json", "print JSON (needed for sweep-merge) instead of CSV");
+  cl.add_scenario_overrides();
+  cl.parse(1, 1000);
+  if (!cl.option("speeds")) throw InputError("--speeds", "required, e.g. --speeds 20:30:1");
+  const std::vector<Rational> speeds = parse_speeds(*cl.option("speeds"));
+  std::size_t jobs = 1;
+  if (const auto j = cl.option("jobs")) {
+    const Rational q = parse_rational_text(*j, "--jobs");
+    if (boost::multiprecision::denominator(q) != 1 || q < 1 || q > 256) throw InputError("--jobs", "must be a whole number from 1 to 256");
+    jobs = boost::multiprecision::numerator(q).convert_to<std::size_t>();
+  }
+  const auto shard = cl.option("shard") ? parse_shard(*cl.option("shard")) : std::pair<std::size_t, std::size_t>{0, 1};
+  TemporalOptions options;
+  options.tolerance_percent = Rational(1, 100);
+  if (const auto tol = cl.option("tol")) {
+    options.tolerance_percent = parse_rational_text(*tol, "--tol");
+    if (options.tolerance_percent <= 0) throw InputError("--tol", "must be > 0");
+  }
+  const ScenarioOverrides overrides = cl.overrides();
+  if (overrides.count("v_uav")) throw InputError("--v-uav", "give the speeds with --speeds in a sweep");
+  std::vector<Task> tasks;
+  for (const auto& file : cl.positionals()) {
+    read_scenario_file(file, overrides);  // bad input fails before any work starts
+    for (const auto& v : speeds) tasks.push_back({tasks.size(), file, v});
+  }
+  std::vector<Task> mine;
+  for (const auto& t : tasks) {
+    if (t.index % shard.second == shard.first) mine.push_back(t);
+  }
+  nlohmann::json rows = nlohmann::json::array();
+  std::mutex lock;
+  std::atomic<std::size_t> next{0}, done{0};
+  std::exception_ptr failure;
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < mine.size(); i = next++) {
+      try {
+        nlohmann::json row = run_task(mine[i], overrides, options);
+        const std::lock_guard<std::mutex> guard(lock);
+        rows.push_back(std::move(row));
+        print_progress(++done, mine.size());
+      } catch (...) {
+        const std::lock_guard<std::mutex> guard(lock);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  print_progress(0, mine.size());
+  std::vector<std::thread> threads;
+  for (std::size_t k = 0; k < std::min(jobs, std::max<std::size_t>(mine.size(), 1)); ++k) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+  write_tables(rows, cl.flag("json"), out);
+  return 0;
+}
+
+int run_sweep_merge(const std::vector<std::string>& args, std::ostream& out) {
+  CommandLine cl("clm sweep-merge SHARD.json... [--json]", args);
+  cl.add_flag("json", "print JSON instead of CSV");
+  cl.parse(1, 100000);
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& file : cl.positionals()) {
+    read_json_file(file);  // malformed JSON: one clear error naming the file
+    std::ifstream in(file);
+    nlohmann::json shard;
+    try {
+      shard = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception&) {
+      throw InputError(file, "not a clm sweep --json output");
+    }
+    if (!shard.contains("rows") || !shard["rows"].is_array()) throw InputError(file + ": rows", "missing: not a clm sweep --json output");
+    for (auto& row : shard["rows"]) rows.push_back(row);
+  }
+  write_tables(rows, cl.flag("json"), out);
+  return 0;
+}
+
+}  // namespace clm::app
