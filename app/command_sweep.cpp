@@ -44,13 +44,9 @@ std::vector<Rational> parse_speeds(const std::string& text) {
 
 std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
   const auto slash = text.find('/');
-  const auto whole = [&](const std::string& part) {
-    const Rational q = parse_rational_text(part, "--shard");
-    if (boost::multiprecision::denominator(q) != 1 || q < 0 || q > 100000) throw InputError("--shard", "must be i/n with whole i, n");
-    return boost::multiprecision::numerator(q).convert_to<std::size_t>();
-  };
   if (slash == std::string::npos) throw InputError("--shard", "must be i/n, 0 <= i < n");
-  const std::size_t i = whole(text.substr(0, slash)), n = whole(text.substr(slash + 1));
+  const std::size_t i = parse_whole_number(text.substr(0, slash), "--shard", 0, 100000);
+  const std::size_t n = parse_whole_number(text.substr(slash + 1), "--shard", 1, 100000);
   if (n == 0 || i >= n) throw InputError("--shard", "must be i/n, 0 <= i < n");
   return {i, n};
 }
@@ -134,11 +130,7 @@ int run_sweep(const std::vector<std::string>& args, std::ostream& out) {
   if (!cl.option("speeds")) throw InputError("--speeds", "required, e.g. --speeds 20:30:1");
   const std::vector<Rational> speeds = parse_speeds(*cl.option("speeds"));
   std::size_t jobs = 1;
-  if (const auto j = cl.option("jobs")) {
-    const Rational q = parse_rational_text(*j, "--jobs");
-    if (boost::multiprecision::denominator(q) != 1 || q < 1 || q > 256) throw InputError("--jobs", "must be a whole number from 1 to 256");
-    jobs = boost::multiprecision::numerator(q).convert_to<std::size_t>();
-  }
+  if (const auto j = cl.option("jobs")) jobs = parse_whole_number(*j, "--jobs", 1, 256);
   const auto shard = cl.option("shard") ? parse_shard(*cl.option("shard")) : std::pair<std::size_t, std::size_t>{0, 1};
   TemporalOptions options;
   options.tolerance_percent = Rational(1, 100);

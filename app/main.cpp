@@ -7,6 +7,7 @@
 #include <boost/program_options/errors.hpp>
 
 #include <iostream>
+#include <map>
 #include <sstream>
 
 namespace {
@@ -35,24 +36,15 @@ int main(int argc, char** argv) {
   // succeeded, so bad input never leaves half a report on stdout.
   std::ostringstream out;
   try {
-    int status = 2;
-    if (command == "lemma") {
-      status = clm::app::run_lemma(args, out);
-    } else if (command == "plan") {
-      status = clm::app::run_plan(args, out);
-    } else if (command == "verify") {
-      status = clm::app::run_verify(args, out);
-    } else if (command == "min-speed") {
-      status = clm::app::run_min_speed(args, out);
-    } else if (command == "sweep") {
-      status = clm::app::run_sweep(args, out);
-    } else if (command == "sweep-merge") {
-      status = clm::app::run_sweep_merge(args, out);
-    } else if (command == "random-path") {
-      status = clm::app::run_random_path(args, out);
-    } else {
-      throw clm::InputError("command", "unknown command '" + command + "' (try clm --help)");
-    }
+    using Command = int (*)(const std::vector<std::string>&, std::ostream&);
+    static const std::map<std::string, Command> commands = {
+        {"lemma", clm::app::run_lemma},       {"plan", clm::app::run_plan},
+        {"verify", clm::app::run_verify},     {"min-speed", clm::app::run_min_speed},
+        {"sweep", clm::app::run_sweep},       {"sweep-merge", clm::app::run_sweep_merge},
+        {"random-path", clm::app::run_random_path}};
+    const auto it = commands.find(command);
+    if (it == commands.end()) throw clm::InputError("command", "unknown command '" + command + "' (try clm --help)");
+    const int status = it->second(args, out);
     std::cout << out.str();
     return status;
   } catch (const clm::InputError& e) {

@@ -94,4 +94,12 @@ Rational parse_rational_text(std::string_view text, const std::string& field) {
   return parse_decimal(text, field);
 }
 
+std::uint64_t parse_whole_number(std::string_view text, const std::string& field, std::uint64_t min, std::uint64_t max) {
+  const Rational q = parse_rational_text(text, field);
+  if (boost::multiprecision::denominator(q) != 1 || q < Rational(Integer(min)) || q > Rational(Integer(max))) {
+    throw InputError(field, "must be a whole number from " + std::to_string(min) + " to " + std::to_string(max));
+  }
+  return boost::multiprecision::numerator(q).convert_to<std::uint64_t>();
+}
+
 }  // namespace clm

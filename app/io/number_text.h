@@ -4,6 +4,7 @@
 
 #include "geometry/rational.h"
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -18,5 +19,8 @@ inline constexpr long kMaxDecimalExponent = 400;
 /// plain decimal in a string) exactly. Throws InputError(field, ...) on
 /// malformed or overlong text.
 Rational parse_rational_text(std::string_view text, const std::string& field);
+
+/// A whole number in [min, max] from text; InputError(field, ...) otherwise.
+std::uint64_t parse_whole_number(std::string_view text, const std::string& field, std::uint64_t min, std::uint64_t max);
 
 }  // namespace clm
