@@ -30,8 +30,6 @@ struct Rotation {
   Interval angle() const;
 };
 
-/// Largest angle error allowed when a decimal angle is snapped (SPEC 2).
-inline constexpr double kSnapToleranceRad = 1e-12;
 
 /// The simplest rational (least denominator, then least magnitude) in the
 /// closed interval [lo, hi], lo <= hi (continued fractions).

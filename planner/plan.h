@@ -38,7 +38,7 @@ struct HoverLeg {
 using Leg = std::variant<LineLeg, ArcLeg, HoverLeg>;
 
 /// What a leg of a CLM-style plan is for (reports and pictures only).
-enum class LegRole { traversal, transit, hover, other };
+enum class LegRole { traversal, transit, hover };
 
 struct Plan {
   /// The legs, each starting where the previous one ended.

@@ -4,7 +4,6 @@
 #include "proofs/mapped_at_time.h"
 
 #include <algorithm>
-#include <map>
 #include <memory>
 
 namespace clm {
