@@ -140,6 +140,26 @@ TEST(TemporalVerifier, FarAheadIsCompleteAndGapsAreNeverComplete) {
   }
 }
 
+TEST(TemporalVerifier, HorizonAtMostHalfAFootprintDefeatsEverySpeed) {
+  // The UAV may leave traversal k only when s_dl + H >= s_{k+1} = (k+1) f; with
+  // H <= f/2 that is when the deadline already reaches strip k+1 (which starts
+  // at (k+1) f - f/2), so strip k+1 is mapped late at any speed. With H = 3f/2
+  // the plan never waits at the binding speed and the closed form stands.
+  for (const auto& [horizon, expect_bracket] : {std::pair<Rational, bool>{50, false}, {150, true}}) {
+    Scenario sc = straight_scenario(400, 100, 25, 12);
+    sc.horizon = horizon;
+    const Plan plan = ClmPlanner().plan(sc);
+    const Corridor corridor(sc.path, sc.w);
+    const MinSpeedResult r =
+        min_speed(corridor, plan, sc, verify_spatial(corridor, plan, sc.f), SpeedCriterion::timely, Rational(1, 20));
+    EXPECT_EQ(r.bracket.has_value(), expect_bracket) << to_exact_string(horizon) << ": " << r.reason;
+    if (r.bracket) {
+      EXPECT_LT(r.bracket->lo, straight_least_speed(400, 100, 5));
+      EXPECT_GE(r.bracket->hi, straight_least_speed(400, 100, 5));
+    }
+  }
+}
+
 /// Theorem 3 in the exact model, for the gap-free planner: complete at
 /// 2 (w/f) v_gv, failing below (w/f) v_gv, on every data/ scenario.
 TEST(Theorem3, ClmCertifiedOnEveryScenario) {
