@@ -85,6 +85,9 @@ add_library(clm_io
   app/io/path_reader.cpp
   app/io/path_writer.cpp
   app/io/plan_io.cpp
+  app/io/svg_writer.cpp
+  app/io/sweep_plot.cpp
+  app/io/render.cpp
   app/io/scenario_reader.cpp
   app/io/report_json.cpp
 )
@@ -100,6 +103,7 @@ add_executable(clm
   app/command_verify.cpp
   app/command_min_speed.cpp
   app/command_sweep.cpp
+  app/command_render.cpp
   app/command_random_path.cpp
 )
 find_package(Threads REQUIRED)
@@ -124,6 +128,7 @@ if(CLM_BUILD_TESTS)
     tests/app/plan_file_test.cpp
     tests/app/verify_command_test.cpp
     tests/app/sweep_command_test.cpp
+    tests/app/render_command_test.cpp
   )
   target_compile_definitions(clm_tests PRIVATE
     CLM_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -146,4 +151,7 @@ if(CLM_BUILD_BENCHMARKS)
   add_executable(bench_temporal benchmarks/bench_temporal.cpp)
   target_compile_definitions(bench_temporal PRIVATE CLM_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
   target_link_libraries(bench_temporal PRIVATE clm_io benchmark::benchmark clm_warnings)
+  add_executable(bench_render benchmarks/bench_render.cpp)
+  target_compile_definitions(bench_render PRIVATE CLM_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  target_link_libraries(bench_render PRIVATE clm_io benchmark::benchmark clm_warnings)
 endif()

@@ -8,6 +8,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev
   libboost-dev libboost-program-options-dev
   nlohmann-json3-dev googletest libgtest-dev libbenchmark-dev
+  librsvg2-bin libxml2-utils
 )
 
 missing=()

@@ -5,6 +5,8 @@
 #include "app/commands.h"
 #include "app/io/json_document.h"
 #include "app/io/number_text.h"
+#include "app/io/plan_io.h"
+#include "app/io/sweep_plot.h"
 #include "app/io/report_json.h"
 #include "app/io/scenario_reader.h"
 #include "geometry/input_error.h"
@@ -69,7 +71,8 @@ nlohmann::json run_task(const Task& task, const ScenarioOverrides& overrides, co
           {"coverage_percent", interval_json(t.coverage_percent)},
           {"status", status},
           {"timely", certainty_json(t.timely)},
-          {"gap_free", certainty_json(spatial.gap_free)}};
+          {"gap_free", certainty_json(spatial.gap_free)},
+          {"bound_w_over_f_v_gv", exact_json(scenario.w / scenario.f * scenario.v_gv)}};
 }
 
 void print_progress(std::size_t done, std::size_t total) {
@@ -96,8 +99,9 @@ nlohmann::json least_speeds(const nlohmann::json& rows) {
   return out;
 }
 
-void write_tables(nlohmann::json rows, bool json, std::ostream& out) {
+void write_tables(nlohmann::json rows, bool json, const std::optional<std::string>& plot, std::ostream& out) {
   std::sort(rows.begin(), rows.end(), [](const auto& a, const auto& b) { return a["index"] < b["index"]; });
+  if (plot) write_file_atomically(*plot, sweep_plot_svg(rows, least_speeds(rows)));
   if (json) {
     out << nlohmann::json{{"rows", rows}, {"least_speeds", least_speeds(rows)}}.dump(2) << "\n";
     return;
@@ -125,6 +129,7 @@ int run_sweep(const std::vector<std::string>& args, std::ostream& out) {
   cl.add_option("shard", "run only task k with k mod n = i (merge shards with clm sweep-merge)");
   cl.add_option("tol", "coverage enclosure width, percentage points (default 0.01)");
   cl.add_flag("json", "print JSON (needed for sweep-merge) instead of CSV");
+  cl.add_option("plot", "also draw coverage against speed and the least speeds as SVG here");
   cl.add_scenario_overrides();
   cl.parse(1, 1000);
   if (!cl.option("speeds")) throw InputError("--speeds", "required, e.g. --speeds 20:30:1");
@@ -171,13 +176,14 @@ int run_sweep(const std::vector<std::string>& args, std::ostream& out) {
   for (std::size_t k = 0; k < std::min(jobs, std::max<std::size_t>(mine.size(), 1)); ++k) threads.emplace_back(worker);
   for (auto& t : threads) t.join();
   if (failure) std::rethrow_exception(failure);
-  write_tables(rows, cl.flag("json"), out);
+  write_tables(rows, cl.flag("json"), cl.option("plot"), out);
   return 0;
 }
 
 int run_sweep_merge(const std::vector<std::string>& args, std::ostream& out) {
   CommandLine cl("clm sweep-merge SHARD.json... [--json]", args);
   cl.add_flag("json", "print JSON instead of CSV");
+  cl.add_option("plot", "also draw the merged sweep as SVG here");
   cl.parse(1, 100000);
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& file : cl.positionals()) {
@@ -192,7 +198,7 @@ int run_sweep_merge(const std::vector<std::string>& args, std::ostream& out) {
     if (!shard.contains("rows") || !shard["rows"].is_array()) throw InputError(file + ": rows", "missing: not a clm sweep --json output");
     for (auto& row : shard["rows"]) rows.push_back(row);
   }
-  write_tables(rows, cl.flag("json"), out);
+  write_tables(rows, cl.flag("json"), cl.option("plot"), out);
   return 0;
 }
 

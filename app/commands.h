@@ -30,6 +30,10 @@ int run_sweep(const std::vector<std::string>& args, std::ostream& out);
 /// `clm sweep-merge SHARD.json...`: the tables of several sweep shards.
 int run_sweep_merge(const std::vector<std::string>& args, std::ostream& out);
 
+/// `clm render SCENARIO [--plan FILE] [--at T] -o out.svg`: corridor, plan,
+/// mapped, expired and never-mapped areas, the deadline and the vehicle.
+int run_render(const std::vector<std::string>& args, std::ostream& out);
+
 /// `clm random-path --seed S --pieces N --w W`: a seeded random path in P
 /// as a path file (the generator the tests and benchmarks use).
 int run_random_path(const std::vector<std::string>& args, std::ostream& out);

@@ -21,6 +21,7 @@ constexpr const char* kUsage =
     "  min-speed SCENARIO [--tol 0.01] [--json]    least UAV speed for complete / timely coverage\n"
     "  sweep SCENARIO... --speeds 20:30:1 [--jobs N] [--shard i/n] [--json]   Tables I and II\n"
     "  sweep-merge SHARD.json... [--json]          merge sweep shards\n"
+    "  render SCENARIO [--plan FILE] [--at T] -o out.svg|.png   picture of a plan and its coverage\n"
     "  random-path --seed S --pieces N --w W       a seeded random path in P, as a path file\n";
 
 }  // namespace
@@ -41,7 +42,7 @@ int main(int argc, char** argv) {
         {"lemma", clm::app::run_lemma},       {"plan", clm::app::run_plan},
         {"verify", clm::app::run_verify},     {"min-speed", clm::app::run_min_speed},
         {"sweep", clm::app::run_sweep},       {"sweep-merge", clm::app::run_sweep_merge},
-        {"random-path", clm::app::run_random_path}};
+        {"render", clm::app::run_render},     {"random-path", clm::app::run_random_path}};
     const auto it = commands.find(command);
     if (it == commands.end()) throw clm::InputError("command", "unknown command '" + command + "' (try clm --help)");
     const int status = it->second(args, out);

@@ -2,6 +2,7 @@
 
 #include "geometry/input_error.h"
 
+#include <algorithm>
 #include <string>
 
 namespace clm {
@@ -90,6 +91,28 @@ Interval Path::piece_length(std::size_t i) const { return partial_length(i, at_l
 Interval Path::arc_length_at(const PathPosition& p) const {
   check_position(p, "position");
   return prefix_length_[p.piece] + partial_length(p.piece, p.at);
+}
+
+PathPosition position_at_most(const Path& path, const Rational& s) {
+  if (s <= 0) return path.start();
+  for (std::size_t i = 0; i < path.piece_count(); ++i) {
+    const Interval start = path.arc_length_at({i, 0});
+    const Interval end = start + path.piece_length(i);
+    if (Interval(s).is_certainly_less_than(end) || i + 1 == path.piece_count()) {
+      Rational at;
+      if (!path.is_arc(i)) {
+        at = (Interval(s) - start).lo_rational();
+      } else {
+        // phi = (s - s_i) / R, at = tan(phi / 2), taken from below.
+        const Interval phi = (Interval(s) - start) / Interval(path.arc(i).radius);
+        at = tan(phi / Interval(Rational(2))).lo_rational();
+      }
+      at = std::max(Rational(0), std::min(at, path.at_limit(i)));
+      // A short rational just below: huge binary denominators slow everything after.
+      return {i, simplest_rational_between(std::max(Rational(0), Rational(at - Rational(1, 1000000000000LL))), at)};
+    }
+  }
+  return path.end();
 }
 
 std::optional<Rational> Path::min_radius() const {

@@ -6,6 +6,7 @@
 #include <CGAL/Boolean_set_operations_2/Gps_polygon_validation.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iterator>
 #include <stdexcept>
 
@@ -268,6 +269,32 @@ std::vector<RegionFace> Region::faces() const {
     if (!witness) throw std::logic_error("Region::faces: no witness point found for a face");
     result.witness = *witness;
     out.push_back(std::move(result));
+  }
+  return out;
+}
+
+std::vector<std::vector<DrawingEdge>> Region::drawing_loops() const {
+  std::vector<std::vector<DrawingEdge>> out;
+  const auto loop_of = [](const Polygon& polygon) {
+    std::vector<DrawingEdge> loop;
+    for (auto it = polygon.curves_begin(); it != polygon.curves_end(); ++it) {
+      DrawingEdge e{certified(it->source().x()).approx(), certified(it->source().y()).approx(),
+                    certified(it->target().x()).approx(), certified(it->target().y()).approx()};
+      if (!it->is_linear()) {
+        const Circle c = it->supporting_circle();
+        e.is_arc = true;
+        e.cx = CGAL::to_double(c.center().x());
+        e.cy = CGAL::to_double(c.center().y());
+        e.r = std::sqrt(CGAL::to_double(c.squared_radius()));
+        e.ccw = it->orientation() == CGAL::COUNTERCLOCKWISE;
+      }
+      loop.push_back(e);
+    }
+    return loop;
+  };
+  for (const auto& polygon : polygons_of(impl_->set)) {
+    out.push_back(loop_of(polygon.outer_boundary()));
+    for (auto hole = polygon.holes_begin(); hole != polygon.holes_end(); ++hole) out.push_back(loop_of(*hole));
   }
   return out;
 }

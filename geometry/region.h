@@ -55,6 +55,15 @@ struct RegionFace {
   std::vector<Vertex> vertices;
 };
 
+/// One boundary edge, converted to doubles for drawing only (never decides):
+/// a segment from (x0, y0) to (x1, y1), or an arc about (cx, cy) of radius r.
+struct DrawingEdge {
+  double x0, y0, x1, y1;
+  bool is_arc = false;
+  double cx = 0, cy = 0, r = 0;
+  bool ccw = true;
+};
+
 /// A regularised closed region of the plane (possibly empty, with holes,
 /// several components), exact.
 class Region {
@@ -85,6 +94,9 @@ class Region {
   CertifiedArea area() const;
   /// The connected faces, each with a witness and its area.
   std::vector<RegionFace> faces() const;
+  /// Boundary loops (outer boundaries counter-clockwise, holes clockwise),
+  /// for drawing.
+  std::vector<std::vector<DrawingEdge>> drawing_loops() const;
   /// True when p lies in the interior of the region (exact).
   bool contains_in_interior(const Point2& p) const;
 
