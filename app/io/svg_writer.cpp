@@ -6,13 +6,15 @@
 
 namespace clm {
 
-namespace {
-
-std::string num(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.3f", v);
+std::string svg_number(double v, int decimals) {
+  char buffer[48];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
   return buffer;
 }
+
+namespace {
+
+std::string num(double v) { return svg_number(v, 3); }
 
 std::string escape(const std::string& s) {
   std::string out;

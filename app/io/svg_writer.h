@@ -9,6 +9,9 @@
 
 namespace clm {
 
+/// A number as SVG attribute text with `decimals` decimals.
+std::string svg_number(double v, int decimals = 3);
+
 /// A drawing in world coordinates (metres, y up); written as SVG with y down.
 class SvgCanvas {
  public:

@@ -1,5 +1,7 @@
 #include "app/io/sweep_plot.h"
 
+#include "app/io/svg_writer.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <map>
@@ -9,11 +11,7 @@ namespace clm {
 
 namespace {
 
-std::string num(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.2f", v);
-  return buffer;
-}
+std::string num(double v) { return svg_number(v, 2); }
 
 const char* kColours[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 
