@@ -29,10 +29,10 @@ nlohmann::json lemma_json(const Path& path, const AreaLemmaResult& r) {
 }
 
 void print_lemma_text(const Path& path, const AreaLemmaResult& r, std::ostream& out) {
-  out << "path: " << path.piece_count() << " pieces, length d in " << interval_text(r.length) << "\n";
-  out << "corridor: area(C) in " << interval_text(r.area) << "\n";
-  out << "          d * w   in " << interval_text(r.d_times_w) << "\n";
-  out << "  area(C) - d * w in " << interval_text(r.area_minus_dw) << "\n";
+  out << "path: " << path.piece_count() << " pieces, length d in " << r.length.text() << "\n";
+  out << "corridor: area(C) in " << r.area.text() << "\n";
+  out << "          d * w   in " << r.d_times_w.text() << "\n";
+  out << "  area(C) - d * w in " << r.area_minus_dw.text() << "\n";
   out << "overlapping pieces:";
   if (r.overlapping_pieces.empty()) out << " none";
   for (const auto& [i, j] : r.overlapping_pieces) out << " (" << i << ", " << j << ")";

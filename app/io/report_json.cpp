@@ -66,8 +66,4 @@ nlohmann::json timeline_json(const Plan& plan, const UavTimeline& uav, const Dea
             {"traversals", traversals}}}};
 }
 
-std::string interval_text(const Interval& x) {
-  return x.text();
-}
-
 }  // namespace clm

@@ -26,7 +26,5 @@ nlohmann::json plan_report_json(const Plan& plan, const PlanBounds& bounds);
 /// The UAV and deadline timelines, every time an enclosure.
 nlohmann::json timeline_json(const Plan& plan, const UavTimeline& uav, const DeadlineTimeline& deadline);
 
-/// Human-readable "[lo, hi]" of an enclosure.
-std::string interval_text(const Interval& x);
 
 }  // namespace clm
