@@ -44,6 +44,7 @@ add_library(clm_geometry
   geometry/random_path.cpp
   geometry/quadratic_root.cpp
   geometry/swath.cpp
+  geometry/half_plane.cpp
 )
 target_include_directories(clm_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CLM_MPFI_INCLUDE})
 target_link_libraries(clm_geometry
@@ -72,6 +73,8 @@ add_library(clm_proofs
   proofs/worst_case.cpp
   proofs/spatial_verifier.cpp
   proofs/mapped_at_time.cpp
+  proofs/internal/local_jet.cpp
+  proofs/internal/timely_bounds.cpp
   proofs/temporal_verifier.cpp
   proofs/min_speed.cpp
 )
@@ -124,6 +127,7 @@ if(CLM_BUILD_TESTS)
     tests/proofs/worst_case_test.cpp
     tests/proofs/spatial_verifier_test.cpp
     tests/proofs/temporal_verifier_test.cpp
+    tests/proofs/internal/local_jet_test.cpp
     tests/app/bad_input_test.cpp
     tests/app/plan_file_test.cpp
     tests/app/verify_command_test.cpp

@@ -92,12 +92,14 @@ void print_verify_text(const Scenario& scenario, const AreaLemmaResult& lemma, c
 }  // namespace
 
 int run_verify(const std::vector<std::string>& args, std::ostream& out) {
-  CommandLine cl("clm verify SCENARIO [--plan plan.json] [--spatial-only] [--json]", args);
+  CommandLine cl("clm verify SCENARIO [--plan plan.json] [--spatial-only] [--tol PP] [--max-cells N] [--json]", args);
   add_scenario_inputs(cl, "verify this plan file instead of the scenario's planner's plan");
   cl.add_flag("spatial-only", "skip the temporal part");
   cl.add_option("tol", "largest width of the coverage-percent enclosure, percentage points (default 0.001)");
+  cl.add_option("max-cells", "most corridor cells the temporal part evaluates before it reports what it has (default 20000)");
   cl.parse(1);
   TemporalOptions options;
+  if (const auto cells = cl.option("max-cells")) options.max_chunk_evaluations = parse_whole_number(*cells, "--max-cells", 1, 100000000);
   if (const auto tol = cl.option("tol")) {
     options.tolerance_percent = parse_rational_text(*tol, "--tol");
     if (options.tolerance_percent <= 0) throw InputError("--tol", "must be > 0");

@@ -8,10 +8,11 @@ namespace clm {
 
 namespace {
 
-/// Endpoints of D at a frame: right end (offset -w/2) and left end (+w/2).
-std::pair<Point2, Point2> traversal_ends(const Frame& frame, const Rational& half_w) {
-  const Vec2 n = frame.normal();
-  return {frame.point - half_w * n, frame.point + half_w * n};
+/// Inner and outer radius of an offset band on an arc: the centre is on the
+/// left of a left turn, so positive (left) offsets come closer to it.
+std::pair<Rational, Rational> band_radii(const ArcPiece& arc, const OffsetBand& band) {
+  if (arc.turn == Turn::left) return {arc.radius - band.hi, arc.radius - band.lo};
+  return {arc.radius + band.lo, arc.radius + band.hi};
 }
 
 /// The arc sector's corners, ordered so that `first` to `second` runs
@@ -35,15 +36,23 @@ Point2 at_radius(const Point2& center, const Vec2& u, const Rational& radius) { 
 
 Region sweep_of_piece(const Path& path, const Rational& w, std::size_t piece, const Rational& from_at,
                       const Rational& to_at) {
-  const Rational half_w = w / 2;
+  return sweep_of_band(path, piece, from_at, to_at, {-w / 2, w / 2});
+}
+
+Box sweep_box(const Path& path, const Rational& w, std::size_t piece, const Rational& from_at, const Rational& to_at) {
+  return band_box(path, piece, from_at, to_at, {-w / 2, w / 2});
+}
+
+Region sweep_of_band(const Path& path, std::size_t piece, const Rational& from_at, const Rational& to_at,
+                     const OffsetBand& band) {
   if (!path.is_arc(piece)) {
-    const auto [r0, l0] = traversal_ends(path.frame_at({piece, from_at}), half_w);
-    const auto [r1, l1] = traversal_ends(path.frame_at({piece, to_at}), half_w);
-    Loop loop{r0, {}};
-    loop.line_to(r1);
-    loop.line_to(l1);
-    loop.line_to(l0);
-    loop.line_to(r0);
+    const Frame a = path.frame_at({piece, from_at});
+    const Frame b = path.frame_at({piece, to_at});
+    Loop loop{a.point + band.lo * a.normal(), {}};
+    loop.line_to(b.point + band.lo * b.normal());
+    loop.line_to(b.point + band.hi * b.normal());
+    loop.line_to(a.point + band.hi * a.normal());
+    loop.line_to(loop.start);
     return Region::from_loop(loop);
   }
   const ArcPiece& arc = path.arc(piece);
@@ -51,8 +60,7 @@ Region sweep_of_piece(const Path& path, const Rational& w, std::size_t piece, co
   const SectorEnds ends = sector_ends(path, piece, from_at, to_at);
   const Vec2 u0 = (1 / arc.radius) * (ends.first.point - c);
   const Vec2 u1 = (1 / arc.radius) * (ends.second.point - c);
-  const Rational outer = arc.radius + half_w;
-  const Rational inner = arc.radius - half_w;
+  const auto [inner, outer] = band_radii(arc, band);
   Loop loop{at_radius(c, u0, outer), {}};
   loop.arc_to(at_radius(c, u1, outer), c, true);
   if (inner == 0) {
@@ -65,22 +73,18 @@ Region sweep_of_piece(const Path& path, const Rational& w, std::size_t piece, co
   return Region::from_loop(loop);
 }
 
-Box sweep_box(const Path& path, const Rational& w, std::size_t piece, const Rational& from_at, const Rational& to_at) {
-  const Rational half_w = w / 2;
+Box band_box(const Path& path, std::size_t piece, const Rational& from_at, const Rational& to_at, const OffsetBand& band) {
   std::vector<Point2> points;
-  const auto add_ends = [&](const Frame& f) {
-    const auto [r, l] = traversal_ends(f, half_w);
-    points.push_back(r);
-    points.push_back(l);
-  };
-  add_ends(path.frame_at({piece, from_at}));
-  add_ends(path.frame_at({piece, to_at}));
+  for (const Frame& f : {path.frame_at({piece, from_at}), path.frame_at({piece, to_at})}) {
+    points.push_back(f.point + band.lo * f.normal());
+    points.push_back(f.point + band.hi * f.normal());
+  }
   if (path.is_arc(piece)) {
     // The outer circle's extreme points in each axis direction inside the sector.
     const Point2 c = path.arc_center(piece);
     const SectorEnds ends = sector_ends(path, piece, from_at, to_at);
     const Vec2 u0 = ends.first.point - c, u1 = ends.second.point - c;
-    const Rational outer = path.arc(piece).radius + half_w;
+    const Rational outer = band_radii(path.arc(piece), band).second;
     for (const Vec2& e : {Vec2{1, 0}, Vec2{0, 1}, Vec2{-1, 0}, Vec2{0, -1}}) {
       if (cross(u0, e) >= 0 && cross(e, u1) >= 0) points.push_back(c + outer * e);
     }

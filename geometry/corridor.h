@@ -29,6 +29,20 @@ Region sweep_of_piece(const Path& path, const Rational& w, std::size_t piece, co
 /// Exact bounding box of sweep_of_piece.
 Box sweep_box(const Path& path, const Rational& w, std::size_t piece, const Rational& from_at, const Rational& to_at);
 
+/// Signed offsets lo < hi from the path (positive on the left), within
+/// [-w/2, w/2].
+struct OffsetBand {
+  Rational lo;
+  Rational hi;
+};
+
+/// The part of sweep_of_piece between two offsets: a rectangle, or an
+/// annular sector between two rational radii.
+Region sweep_of_band(const Path& path, std::size_t piece, const Rational& from_at, const Rational& to_at,
+                     const OffsetBand& band);
+/// Exact bounding box of sweep_of_band.
+Box band_box(const Path& path, std::size_t piece, const Rational& from_at, const Rational& to_at, const OffsetBand& band);
+
 /// C = union of D(s), s in [0, d], and its prefixes A(s) = union of D(u), u <= s.
 class Corridor {
  public:

@@ -18,6 +18,24 @@ Box grown(const Point2& a, const Point2& b, const Rational& margin) {
           {std::max(a.x, b.x) + margin, std::max(a.y, b.y) + margin}};
 }
 
+/// A box around an arc leg's swath: the arc's ends and the axis-extreme
+/// points it passes, grown by f (the footprint reaches f / sqrt 2 from the
+/// UAV). Arcs over a half turn get the whole circle's box.
+Box arc_swath_box(const ArcLeg& arc, const Rational& radius, const Rational& f) {
+  const Vec2 u0 = arc.ccw ? arc.from - arc.center : arc.to - arc.center;
+  const Vec2 u1 = arc.ccw ? arc.to - arc.center : arc.from - arc.center;
+  if (cross(u0, u1) <= 0) return grown(arc.center, arc.center, radius + f);
+  Box box = grown(arc.from, arc.to, f);
+  for (const Vec2& e : {Vec2{1, 0}, Vec2{0, 1}, Vec2{-1, 0}, Vec2{0, -1}}) {
+    if (cross(u0, e) >= 0 && cross(e, u1) >= 0) {
+      const Box extreme = grown(arc.center + radius * e, arc.center + radius * e, f);
+      box = {{std::min(box.lo.x, extreme.lo.x), std::min(box.lo.y, extreme.lo.y)},
+             {std::max(box.hi.x, extreme.hi.x), std::max(box.hi.y, extreme.hi.y)}};
+    }
+  }
+  return box;
+}
+
 /// Unit direction of travel at the start of a moving leg.
 Vec2 start_direction(const Leg& leg) {
   if (const auto* line = std::get_if<LineLeg>(&leg)) return (1 / exact_length(line->to - line->from)) * (line->to - line->from);
@@ -37,12 +55,12 @@ MappedAtTime::MappedAtTime(const Plan& plan, const Scenario& scenario)
     if (std::holds_alternative<HoverLeg>(leg)) continue;
     try {
       if (const auto* line = std::get_if<LineLeg>(&leg)) {
-        legs_.push_back({leg, timeline_.legs[i].start, grown(line->from, line->to, f_), line_swath(line->from, line->to, f_)});
+        legs_.push_back({leg, timeline_.legs[i].start, timeline_.legs[i].end, grown(line->from, line->to, f_), line_swath(line->from, line->to, f_)});
       } else {
         const auto& arc = std::get<ArcLeg>(leg);
-        const Rational reach = exact_sqrt(squared_length(arc.from - arc.center)).value_or(0) + f_;
-        legs_.push_back({leg, timeline_.legs[i].start, grown(arc.center, arc.center, reach),
-                         arc_swath(arc.center, arc.from, arc.to, arc.ccw, f_)});
+        Region swath = arc_swath(arc.center, arc.from, arc.to, arc.ccw, f_);  // throws first on an irrational radius
+        const Rational radius = *exact_sqrt(squared_length(arc.from - arc.center));
+        legs_.push_back({leg, timeline_.legs[i].start, timeline_.legs[i].end, arc_swath_box(arc, radius, f_), std::move(swath)});
       }
       if (!first_direction) first_direction = start_direction(leg);
     } catch (const UnrepresentableSwath& e) {
@@ -76,13 +94,16 @@ std::optional<Region> MappedAtTime::partial(const MovingLeg& m, const Rational& 
   return arc_swath(arc.center, arc.from, stop, arc.ccw, f_);
 }
 
+std::optional<Region> MappedAtTime::flown_by(const MovingLeg& m, const Rational& t, bool below) const {
+  // Distance flown on this leg by t: at least v (t - start.hi), at most v (t - start.lo).
+  return partial(m, v_ * (t - (below ? m.start.hi_rational() : m.start.lo_rational())), below);
+}
+
 Region MappedAtTime::collect(const Rational& t, const Box& box, bool below) const {
   std::vector<Region> parts = {start_square_};
   for (const auto& m : legs_) {
     if (!m.box.overlaps(box)) continue;
-    // Distance flown on this leg by t: at least v (t - start.hi), at most v (t - start.lo).
-    const Rational q = v_ * (t - (below ? m.start.hi_rational() : m.start.lo_rational()));
-    if (auto swath = partial(m, q, below)) parts.push_back(std::move(*swath));
+    if (auto swath = flown_by(m, t, below)) parts.push_back(std::move(*swath));
   }
   return Region::join_all(parts);
 }

@@ -30,13 +30,23 @@ class MappedAtTime {
 
   const UavTimeline& timeline() const { return timeline_; }
 
- private:
+  /// A leg that moves, with its certified start and end times, a box around
+  /// its swath and the whole swath.
   struct MovingLeg {
     Leg leg;
     Interval start;
+    Interval end;
     Box box;
     Region full;
   };
+  const std::vector<MovingLeg>& moving_legs() const { return legs_; }
+  /// The footprint at t = 0.
+  const Region& start_square() const { return start_square_; }
+  /// The part of a leg's swath flown by time t: inside the true one (below)
+  /// or containing it; nothing when the leg has not started.
+  std::optional<Region> flown_by(const MovingLeg& leg, const Rational& t, bool below) const;
+
+ private:
   /// The swath of leg i flown for a distance q (clipped), stopping at a
   /// rational point behind (below) or ahead of the true one.
   std::optional<Region> partial(const MovingLeg& leg, const Rational& q, bool below) const;

@@ -1,20 +1,25 @@
 #include "proofs/temporal_verifier.h"
 
+#include "geometry/half_plane.h"
 #include "geometry/swath.h"
+#include "proofs/internal/timely_bounds.h"
 #include "proofs/mapped_at_time.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 namespace clm {
 
 namespace {
 
-/// One chunk of the corridor within a single piece, and what it showed.
+/// One cell of the corridor: a chunk of a single piece between two path
+/// parameters and two offsets, and what it showed.
 struct Chunk {
   std::size_t piece;
   Rational from_at;
   Rational to_at;
+  OffsetBand band;
   Interval late_lo;  ///< area certainly late
   Interval late_hi;  ///< area possibly late
   std::optional<Point2> late_witness;
@@ -33,10 +38,10 @@ class ChunkEvaluator {
 
   void evaluate(Chunk& c) const {
     const Path& path = corridor_.path();
-    const Box box = sweep_box(path, corridor_.w(), c.piece, c.from_at, c.to_at);
-    const Region span = sweep_of_piece(path, corridor_.w(), c.piece, c.from_at, c.to_at);
+    const Box box = band_box(path, c.piece, c.from_at, c.to_at, c.band);
+    const Region span = sweep_of_band(path, c.piece, c.from_at, c.to_at, c.band);
     if (c.eventually) {
-      // A half of a chunk already evaluated: its part of the parent's.
+      // A part of a chunk already evaluated: its part of the parent's.
       c.eventually = std::make_shared<const Region>(span.intersected(*c.eventually));
     } else {
       // Points of earlier pieces expire earlier: they belong to those chunks.
@@ -50,36 +55,125 @@ class ChunkEvaluator {
       c.eventually = std::make_shared<const Region>(chunk.intersected(mapped_.eventually(box)));
     }
     const Region& eventually = *c.eventually;
+    c.late_lo = c.late_hi = Interval();
+    c.late_witness.reset();
+    if (eventually.is_empty()) return;
     const Rational t_a = expiry(path.arc_length_at({c.piece, c.from_at})).lo_rational();
     const Rational t_b = expiry(path.arc_length_at({c.piece, c.to_at})).hi_rational();
-    const Region possibly_late = eventually.minus(mapped_.at_most(t_a, box));
+    const auto [timely_inside, timely_outside] = timely_brackets(c.piece, box, t_a, t_b);
+    const Region possibly_late = eventually.minus(timely_inside);
     c.late_hi = possibly_late.area().value();
-    c.late_lo = Interval();
-    c.late_witness.reset();
     if (possibly_late.is_empty()) return;
-    const Region certainly_late = eventually.minus(mapped_.at_least(t_b, box));
+    const Region certainly_late = possibly_late.minus(timely_outside);
     if (certainly_late.is_empty()) return;
     c.late_lo = certainly_late.area().value();
     c.late_witness = certainly_late.faces().front().witness;
   }
 
  private:
+  /// e(x) near the box, for points whose first traversal line is on `piece`:
+  /// t0 + (s_i + (x - P_i).T_i) / v_gv on a line, t0 + (s_i + R theta(x)) / v_gv
+  /// on an arc.
+  std::optional<LocalJet> expiry_jet(std::size_t piece, const Box& box) const {
+    const Path& path = corridor_.path();
+    const Frame& start = path.junction(piece);
+    const LocalJet base = constant_jet(expiry(path.arc_length_at({piece, 0})));
+    if (!path.is_arc(piece)) return base + linear_jet(box, (1 / scenario_.v_gv) * start.tangent, start.point);
+    const Point2 center = path.arc_center(piece);
+    const auto theta = angle_jet(box, center, start.point - center, path.arc(piece).turn == Turn::left);
+    if (!theta) return std::nullopt;
+    return base + Interval(path.arc(piece).radius / scenario_.v_gv) * *theta;
+  }
+
+  /// Regions inside and containing the points of the box mapped no later
+  /// than they expire, for points expiring in [t_a, t_b]: legs done by t_a
+  /// count whole, legs started after t_b not at all, and the others by
+  /// half-plane bounds of {tau <= e} (SPEC 5: conservative brackets), or, where
+  /// their cover time is not smooth on the box, by what they flew by t_a and
+  /// t_b.
+  std::pair<Region, Region> timely_brackets(std::size_t piece, const Box& box, const Rational& t_a,
+                                            const Rational& t_b) const {
+    const auto expiry_near = expiry_jet(piece, box);
+    // Everything is cut to the box first: the chunk lies in it, and small
+    // pieces join much faster than whole swaths.
+    const Region near = box_region(box);
+    const Region start = mapped_.start_square().intersected(near);
+    std::vector<Region> inside = {start}, outside = {start};
+    for (const auto& m : mapped_.moving_legs()) {
+      if (!m.box.overlaps(box) || m.start.lo_rational() >= t_b) continue;
+      if (m.end.hi_rational() <= t_a) {
+        inside.push_back(m.full.intersected(near));
+        outside.push_back(inside.back());
+        continue;
+      }
+      const auto bounds =
+          expiry_near ? timely_bounds(m.leg, m.start, scenario_.v_uav, scenario_.f, *expiry_near, box) : std::nullopt;
+      if (bounds) {
+        std::vector<HalfPlane> inner, outer;
+        for (const auto& b : *bounds) {
+          inner.push_back(b.inner);
+          outer.push_back(b.outer);
+        }
+        inside.push_back(m.full.intersected(clip_box(box, inner)));
+        outside.push_back(m.full.intersected(clip_box(box, outer)));
+      } else {
+        if (auto flown = mapped_.flown_by(m, t_a, true)) inside.push_back(std::move(*flown));
+        if (auto flown = mapped_.flown_by(m, t_b, false)) outside.push_back(std::move(*flown));
+      }
+    }
+    return {Region::join_all(inside), Region::join_all(outside)};
+  }
+
   const Corridor& corridor_;
   const Scenario& scenario_;
   const MappedAtTime& mapped_;
   Rational t0_;
 };
 
-/// Initial chunks: every piece cut into parts of at most about f/2 of path.
-std::vector<Chunk> initial_chunks(const Path& path, const Rational& f) {
+/// Along-path length and width of a chunk, for choosing how to split it.
+std::pair<double, double> chunk_extent(const Path& path, const Chunk& c) {
+  double along = (path.arc_length_at({c.piece, c.to_at}) - path.arc_length_at({c.piece, c.from_at})).approx();
+  if (path.is_arc(c.piece)) {
+    const auto& arc = path.arc(c.piece);
+    const Rational far_offset = arc.turn == Turn::left ? -c.band.lo : c.band.hi;
+    along *= ((arc.radius + far_offset) / arc.radius).convert_to<double>();
+  }
+  return {along, (c.band.hi - c.band.lo).convert_to<double>()};
+}
+
+/// Initial chunks: every piece cut into cells of at most about f by f.
+std::vector<Chunk> initial_chunks(const Path& path, const Rational& w, const Rational& f) {
   std::vector<Chunk> out;
+  const double fd = f.convert_to<double>();
+  const auto bands = static_cast<long>(std::max(1.0, std::ceil(w.convert_to<double>() / fd)));
   for (std::size_t i = 0; i < path.piece_count(); ++i) {
     const double length = path.piece_length(i).approx();
-    const auto parts = static_cast<long>(std::max(1.0, std::ceil(length / (f.convert_to<double>() / 2))));
+    const auto parts = static_cast<long>(std::max(1.0, std::ceil(length / fd)));
     const Rational& limit = path.at_limit(i);
-    for (long k = 0; k < parts; ++k) out.push_back({i, limit * Rational(k, parts), limit * Rational(k + 1, parts), {}, {}, {}, {}});
+    for (long k = 0; k < parts; ++k) {
+      for (long j = 0; j < bands; ++j) {
+        const OffsetBand band{-w / 2 + w * Rational(j, bands), -w / 2 + w * Rational(j + 1, bands)};
+        out.push_back({i, limit * Rational(k, parts), limit * Rational(k + 1, parts), band, {}, {}, {}, {}});
+      }
+    }
   }
   return out;
+}
+
+/// Splits a chunk in two across its longer side; `c` keeps the first half.
+Chunk split(const Path& path, Chunk& c) {
+  Chunk second = c;
+  const auto [along, across] = chunk_extent(path, c);
+  if (along >= across) {
+    const Rational mid = (c.from_at + c.to_at) / 2;
+    c.to_at = mid;
+    second.from_at = mid;
+  } else {
+    const Rational mid = (c.band.lo + c.band.hi) / 2;
+    c.band.hi = mid;
+    second.band.lo = mid;
+  }
+  return second;
 }
 
 Interval sum_of(const std::vector<Chunk>& chunks, bool upper) {
@@ -105,7 +199,7 @@ TemporalResult verify_temporal(const Corridor& corridor, const Plan& plan, const
     return out;
   }
   const ChunkEvaluator evaluator(corridor, scenario, *mapped);
-  std::vector<Chunk> chunks = initial_chunks(corridor.path(), scenario.f);
+  std::vector<Chunk> chunks = initial_chunks(corridor.path(), corridor.w(), scenario.f);
   for (auto& c : chunks) evaluator.evaluate(c);
   out.chunk_evaluations = chunks.size();
 
@@ -120,10 +214,7 @@ TemporalResult verify_temporal(const Corridor& corridor, const Plan& plan, const
                                          [](const Chunk& a, const Chunk& b) { return a.width() < b.width(); });
     if (widest == chunks.end() || widest->width() <= 0) break;  // every chunk decided exactly
     if (any_failed && (width <= tol_area || options.status_only)) break;  // failure certain, percent narrow enough
-    Chunk second = *widest;
-    const Rational mid = (widest->from_at + widest->to_at) / 2;
-    widest->to_at = mid;
-    second.from_at = mid;
+    Chunk second = split(corridor.path(), *widest);
     evaluator.evaluate(*widest);
     evaluator.evaluate(second);
     chunks.insert(widest + 1, std::move(second));

@@ -15,8 +15,9 @@ enum class TemporalStatus { complete, failed, undecided };
 struct TemporalOptions {
   /// Largest width of the coverage-percent enclosure, percentage points.
   Rational tolerance_percent{1, 1000};
-  /// Most corridor chunks evaluated before giving up ("undecided").
-  std::size_t max_chunk_evaluations = 1500;
+  /// Most corridor cells evaluated before giving up ("undecided", or an
+  /// enclosure wider than asked, with the reason).
+  std::size_t max_chunk_evaluations = 20000;
   /// Stop as soon as the status is certain, without narrowing the coverage
   /// enclosure (for speed searches).
   bool status_only = false;
@@ -39,12 +40,19 @@ struct TemporalResult {
   std::size_t chunk_evaluations = 0;
 };
 
-/// Decides completeness by chunks of the corridor: the chunk between path
-/// positions p1 < p2 expires from t_a = t0 + s(p1)/v_gv to t_b = t0 + s(p2)/v_gv.
-/// It is safe when its eventually-mapped part lies in M(t_a) (bracketed from
-/// inside), and it certainly fails when some of that part is outside M(t_b)
-/// (bracketed from outside); otherwise it is split. The same chunks bound the
-/// late area from below and above. Points never mapped are the spatial gaps.
+/// Decides completeness by cells of the corridor: a cell lies on one piece
+/// between path parameters p1 < p2 and offsets o1 < o2, and expires from
+/// t_a = t0 + s(p1)/v_gv to t_b = t0 + s(p2)/v_gv. A point x is mapped in time
+/// when some leg covers it no later than e(x). Legs done by t_a count whole,
+/// legs started after t_b not at all; for the others the set {tau <= e} is
+/// bracketed by half-planes from a certified Taylor bound of e - tau on the
+/// cell's box (exact on line legs over line pieces, O(h^2) on arcs), or,
+/// where the cover time is not smooth there, by what the leg flew by t_a and
+/// t_b. The cell is safe when nothing of its eventually-mapped part lies
+/// outside the inner bracket, certainly late where it lies outside the
+/// outer one; the cells whose late area is least known are split (across
+/// their longer side) until the enclosure is narrow enough. Points never
+/// mapped are the spatial gaps.
 TemporalResult verify_temporal(const Corridor& corridor, const Plan& plan, const Scenario& scenario,
                                const SpatialResult& spatial, const TemporalOptions& options = {});
 

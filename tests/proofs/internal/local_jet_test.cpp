@@ -1,0 +1,158 @@
+// Half-plane brackets of smooth functions must never be wrong: wherever the
+// inner half-plane holds, the function is >= 0; wherever the function is
+// > 0, the outer one holds. Checked at seeded random exact points against a
+// direct evaluation of the function at the point (not through a jet).
+
+#include "planner/plan.h"
+#include "proofs/internal/local_jet.h"
+#include "proofs/internal/timely_bounds.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <random>
+
+namespace clm {
+namespace {
+
+using PointFunction = std::function<Interval(const Point2&)>;
+
+/// Checks both implications of a bracket at `samples` random points of the box.
+::testing::AssertionResult brackets_hold(const HalfPlaneBracket& b, const PointFunction& g, const Box& box,
+                                         std::mt19937_64& rng, int samples = 300) {
+  std::uniform_int_distribution<int> u(0, 1 << 20);
+  int inner_hits = 0;
+  for (int i = 0; i < samples; ++i) {
+    const Rational sx(u(rng), 1 << 20), sy(u(rng), 1 << 20);
+    const Point2 x{box.lo.x + sx * (box.hi.x - box.lo.x), box.lo.y + sy * (box.hi.y - box.lo.y)};
+    const Interval value = g(x);
+    if (b.inner.value(x) >= 0) {
+      ++inner_hits;
+      if (value.is_certainly_negative())
+        return ::testing::AssertionFailure() << "inner half-plane holds where g = " << value.text() << " < 0";
+    }
+    if (value.is_certainly_positive() && b.outer.value(x) < 0)
+      return ::testing::AssertionFailure() << "outer half-plane misses a point where g = " << value.text() << " > 0";
+  }
+  return ::testing::AssertionSuccess() << inner_hits << " inner points";
+}
+
+Box box_at(const Rational& x, const Rational& y, const Rational& half) { return {{x - half, y - half}, {x + half, y + half}}; }
+
+Interval angle_from_x_axis(const Point2& x, const Point2& c) { return atan2(Interval(x.y - c.y), Interval(x.x - c.x)); }
+
+TEST(LocalJet, AngleBracketsAreSoundAndShrinkQuadratically) {
+  const std::uint64_t seed = 11;
+  std::mt19937_64 rng(seed);
+  const Point2 c{3, -2};
+  double previous_gap = 0;
+  for (const Rational half : {Rational(40), Rational(10), Rational(5, 2)}) {
+    const Box box = box_at(303, 98, half);
+    const auto theta = angle_jet(box, c, {1, 0}, true);
+    ASSERT_TRUE(theta.has_value());
+    // g = theta(x) - theta(centre): its zero line crosses the box.
+    const Interval level = angle_from_x_axis(box_center(box), c);
+    const HalfPlaneBracket b = bracket_nonnegative(*theta - constant_jet(level), box);
+    EXPECT_TRUE(brackets_hold(b, [&](const Point2& x) { return angle_from_x_axis(x, c) - level; }, box, rng)) << "seed " << seed;
+    // Inner and outer differ by twice the slack, which is O(half^2).
+    const double gap = (b.outer.c - b.inner.c).convert_to<double>();
+    if (previous_gap > 0) EXPECT_LT(gap, previous_gap / 10) << "slack must shrink like the square of the box";
+    previous_gap = gap;
+  }
+}
+
+TEST(LocalJet, AngleJetRefusesBoxesAroundTheCentre) {
+  EXPECT_FALSE(angle_jet(box_at(0, 0, 1), {0, 0}, {1, 0}, true).has_value());
+  EXPECT_FALSE(radial_jet(box_at(5, 5, 1), {5, 5}, asin_of_ratio(1)).has_value());
+}
+
+TEST(LocalJet, ClockwiseAngleIsTheNegatedAngle) {
+  const Box box = box_at(10, 10, 1);
+  const auto ccw = angle_jet(box, {0, 0}, {1, 0}, true), cw = angle_jet(box, {0, 0}, {1, 0}, false);
+  ASSERT_TRUE(ccw && cw);
+  EXPECT_TRUE((ccw->value + cw->value).contains(0));
+  EXPECT_TRUE((ccw->dx + cw->dx).contains(0));
+}
+
+TEST(LocalJet, InverseTrigonometricRadialBracketsAreSound) {
+  const std::uint64_t seed = 12;
+  std::mt19937_64 rng(seed);
+  const Point2 c{0, 0};
+  const Rational a = 50;
+  const auto radius = [&](const Point2& x) { return sqrt(Interval(squared_length(x - c))); };
+  for (const Rational half : {Rational(20), Rational(3)}) {
+    const Box box = box_at(90, 70, half);
+    const auto asin_jet = radial_jet(box, c, asin_of_ratio(a));
+    const auto acos_jet = radial_jet(box, c, acos_of_ratio(a));
+    ASSERT_TRUE(asin_jet && acos_jet);
+    const Interval level = asin_jet->value;
+    const auto asin_at = [&](const Point2& x) {
+      const Interval r = radius(x);
+      return atan(Interval(a) / sqrt(r * r - Interval(a) * Interval(a))) - level;
+    };
+    EXPECT_TRUE(brackets_hold(bracket_nonnegative(*asin_jet - constant_jet(level), box), asin_at, box, rng)) << "seed " << seed;
+    // acos(a/r) = pi/2 - asin(a/r): the same points, mirrored.
+    const Interval acos_level = acos_jet->value;
+    const auto acos_at = [&](const Point2& x) { return acos_level - (Interval::pi() / Interval(Rational(2)) - asin_at(x) - level); };
+    EXPECT_TRUE(brackets_hold(bracket_nonnegative(constant_jet(acos_level) - *acos_jet, box), acos_at, box, rng)) << "seed " << seed;
+  }
+}
+
+/// First time (from the leg start) the footprint on an arc leg covers x,
+/// by scanning the UAV angle in small steps: no formula of the code, only
+/// "is x in the square at angle psi". Returns a time and its step error.
+std::optional<std::pair<double, double>> scanned_cover_time(const ArcLeg& arc, double v, double f, double px, double py) {
+  const double cx = arc.center.x.convert_to<double>(), cy = arc.center.y.convert_to<double>();
+  const double fx = arc.from.x.convert_to<double>() - cx, fy = arc.from.y.convert_to<double>() - cy;
+  const double rho = std::hypot(fx, fy), psi0 = std::atan2(fy, fx);
+  const double total = arc_angle(arc).approx(), sign = arc.ccw ? 1 : -1;
+  const int steps = 40000;
+  for (int i = 0; i <= steps; ++i) {
+    const double psi = psi0 + sign * total * i / steps;
+    const double ex = std::cos(psi), ey = std::sin(psi);
+    const double qx = px - cx, qy = py - cy;
+    const double radial = qx * ex + qy * ey - rho, tangential = -qx * ey + qy * ex;
+    if (std::abs(radial) <= f / 2 && std::abs(tangential) <= f / 2) return std::pair{rho * total * i / steps / v, rho * total / steps / v};
+  }
+  return std::nullopt;
+}
+
+TEST(TimelyBounds, ArcLegCoverTimeMatchesAScanOfTheFootprint) {
+  // An outer CLM transit: radius 550, f = 100, a tenth of a radian; expiry
+  // taken as a constant T, so {tau <= T} is what the leg flew by T.
+  const std::uint64_t seed = 13;
+  std::mt19937_64 rng(seed);
+  const Rational v = 25, f = 100;
+  const ArcLeg arc{{0, 0}, {550, 0}, {Rational(550 * 99, 101), Rational(550 * 20, 101)}, true};  // 99-20-101 triangle
+  const Rational T = 2;  // the UAV has flown 50 m
+  int inside_points = 0, checked = 0;
+  for (const auto& [x, y] : {std::pair<int, int>{560, 40}, {510, 30}, {600, 60}, {480, 50}, {520, 95}}) {
+    const Box box = box_at(x, y, 6);
+    const auto bounds = timely_bounds(arc, Interval(), v, f, constant_jet(Interval(T)), box);
+    if (!bounds) continue;  // straddles r_in: the caller falls back
+    std::uniform_int_distribution<int> u(0, 1 << 16);
+    for (int i = 0; i < 200; ++i) {
+      const Point2 p{box.lo.x + Rational(u(rng), 1 << 16) * 12, box.lo.y + Rational(u(rng), 1 << 16) * 12};
+      const auto scan = scanned_cover_time(arc, 25, 100, p.x.convert_to<double>(), p.y.convert_to<double>());
+      if (!scan) continue;  // not in the swath: the bounds say nothing there
+      ++checked;
+      bool inner = true, outer = true;
+      for (const auto& b : *bounds) {
+        inner = inner && b.inner.value(p) >= 0;
+        outer = outer && b.outer.value(p) >= 0;
+      }
+      const double t = scan->first, step = scan->second, limit = T.convert_to<double>();
+      if (inner) {
+        ++inside_points;
+        EXPECT_LE(t, limit + 2 * step) << "seed " << seed << ": inner bound holds but the scan covers late";
+      }
+      if (t < limit - 2 * step) EXPECT_TRUE(outer) << "seed " << seed << ": covered in time, outside the outer bound";
+    }
+  }
+  EXPECT_GT(checked, 300);
+  EXPECT_GT(inside_points, 30);
+}
+
+}  // namespace
+}  // namespace clm
