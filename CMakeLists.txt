@@ -155,4 +155,17 @@ if(CLM_BUILD_BENCHMARKS)
     target_compile_definitions(${bench} PRIVATE CLM_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
     target_link_libraries(${bench} PRIVATE clm_io benchmark::benchmark clm_warnings)
   endforeach()
+  # The approaches users have today, for the scenario table only (issue 7).
+  add_library(clm_baselines STATIC
+    benchmarks/baselines/float_scene.cpp
+    benchmarks/baselines/raster_baseline.cpp
+    benchmarks/baselines/polygon_baseline.cpp
+  )
+  target_include_directories(clm_baselines PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks)
+  target_link_libraries(clm_baselines PUBLIC clm_planner PRIVATE clm_warnings)
+  # Boost.Geometry's own headers trip GCC 12's flow analysis.
+  set_source_files_properties(benchmarks/baselines/polygon_baseline.cpp PROPERTIES COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+  add_executable(bench_scenarios benchmarks/scenario_table.cpp)
+  target_compile_definitions(bench_scenarios PRIVATE CLM_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  target_link_libraries(bench_scenarios PRIVATE clm_baselines clm_io clm_warnings)
 endif()
