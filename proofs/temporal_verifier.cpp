@@ -6,7 +6,12 @@
 #include "proofs/mapped_at_time.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <exception>
+#include <mutex>
+#include <numeric>
+#include <thread>
 #include <memory>
 
 namespace clm {
@@ -176,6 +181,46 @@ Chunk split(const Path& path, Chunk& c) {
   return second;
 }
 
+/// Cells refined per round.
+constexpr std::size_t kBatch = 16;
+
+/// Evaluates chunks[i] for every i in `which` on up to `threads` threads
+/// (0: one per core). CGAL's lazy exact kernel is thread-safe for shared
+/// read-only objects (CGAL 5.5, CGAL_HAS_THREADS); each cell writes only
+/// its own Chunk.
+void evaluate_in_parallel(const ChunkEvaluator& evaluator, std::vector<Chunk>& chunks, std::vector<std::size_t> which,
+                          std::size_t threads) {
+  if (threads == 0) threads = std::max(1U, std::thread::hardware_concurrency());
+  threads = std::min(threads, which.size());
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  const auto work = [&] {
+    for (std::size_t k; (k = next++) < which.size();) {
+      try {
+        evaluator.evaluate(chunks[which[k]]);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+      }
+    }
+  };
+  if (threads <= 1) {
+    work();
+  } else {
+    std::vector<std::thread> pool;
+    for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(work);
+    for (auto& t : pool) t.join();
+  }
+  if (error) std::rethrow_exception(error);
+}
+
+void evaluate_in_parallel(const ChunkEvaluator& evaluator, std::vector<Chunk>& chunks, std::size_t from, std::size_t threads) {
+  std::vector<std::size_t> which(chunks.size() - from);
+  std::iota(which.begin(), which.end(), from);
+  evaluate_in_parallel(evaluator, chunks, std::move(which), threads);
+}
+
 Interval sum_of(const std::vector<Chunk>& chunks, bool upper) {
   Interval total;
   for (const auto& c : chunks) total += upper ? c.late_hi : c.late_lo;
@@ -200,25 +245,33 @@ TemporalResult verify_temporal(const Corridor& corridor, const Plan& plan, const
   }
   const ChunkEvaluator evaluator(corridor, scenario, *mapped);
   std::vector<Chunk> chunks = initial_chunks(corridor.path(), corridor.w(), scenario.f);
-  for (auto& c : chunks) evaluator.evaluate(c);
+  evaluate_in_parallel(evaluator, chunks, 0, options.threads);
   out.chunk_evaluations = chunks.size();
 
   const Interval corridor_area = corridor.region().area().value();
   const double tol_area = options.tolerance_percent.convert_to<double>() / 100 * corridor_area.approx();
-  // Refine where the late area is least known, until every chunk is decided
-  // and the coverage enclosure is narrow enough.
+  // Refine where the late area is least known, a fixed batch of the widest
+  // cells at a time (the same cells whatever the thread count), until every
+  // cell is decided and the coverage enclosure is narrow enough.
   while (out.chunk_evaluations + 2 <= options.max_chunk_evaluations) {
     const bool any_failed = std::any_of(chunks.begin(), chunks.end(), [](const Chunk& c) { return c.late_witness.has_value(); });
     const double width = sum_of(chunks, true).approx() - sum_of(chunks, false).approx();
-    const auto widest = std::max_element(chunks.begin(), chunks.end(),
-                                         [](const Chunk& a, const Chunk& b) { return a.width() < b.width(); });
-    if (widest == chunks.end() || widest->width() <= 0) break;  // every chunk decided exactly
     if (any_failed && (width <= tol_area || options.status_only)) break;  // failure certain, percent narrow enough
-    Chunk second = split(corridor.path(), *widest);
-    evaluator.evaluate(*widest);
-    evaluator.evaluate(second);
-    chunks.insert(widest + 1, std::move(second));
-    out.chunk_evaluations += 2;
+    const std::size_t batch = std::min(kBatch, (options.max_chunk_evaluations - out.chunk_evaluations) / 2);
+    std::vector<std::size_t> order(chunks.size());
+    std::iota(order.begin(), order.end(), 0);
+    const std::size_t picked = std::min(batch, order.size());
+    std::partial_sort(order.begin(), order.begin() + static_cast<long>(picked), order.end(),
+                      [&](std::size_t a, std::size_t b) { return chunks[a].width() > chunks[b].width(); });
+    std::vector<std::size_t> targets;
+    for (std::size_t k = 0; k < picked && chunks[order[k]].width() > 0; ++k) targets.push_back(order[k]);
+    if (targets.empty()) break;  // every cell decided exactly
+    const std::size_t first_new = chunks.size();
+    for (const std::size_t i : targets) chunks.push_back(split(corridor.path(), chunks[i]));
+    targets.resize(targets.size() * 2);
+    std::iota(targets.begin() + static_cast<long>(targets.size() / 2), targets.end(), first_new);
+    evaluate_in_parallel(evaluator, chunks, targets, options.threads);
+    out.chunk_evaluations += targets.size();
   }
 
   out.never_area = spatial.gap_area;
@@ -236,8 +289,12 @@ TemporalResult verify_temporal(const Corridor& corridor, const Plan& plan, const
     if (!s) return std::nullopt;
     return evaluator.expiry(*s);
   };
-  if (first_late != chunks.end()) {
-    if (auto t = expiry_of(*first_late->late_witness)) out.first_failure = FailureWitness{*t, *first_late->late_witness};
+  for (const auto& c : chunks) {
+    if (!c.late_witness) continue;
+    const auto t = expiry_of(*c.late_witness);
+    if (t && (!out.first_failure || t->is_certainly_less_than(out.first_failure->time))) {
+      out.first_failure = FailureWitness{*t, *c.late_witness};
+    }
   }
   for (const auto& gap : spatial.gaps) {
     const auto t = expiry_of(gap.witness);

@@ -76,6 +76,10 @@ BPolygon band_on_piece(const FloatScene& scene, std::size_t i, double s0, double
     const XY p = scene.at(i, s0 + (s1 - s0) * k / parts, scene.w / 2);
     polygon.outer().emplace_back(p.x, p.y);
   }
+  // A pie slice (R = w/2) repeats the centre: drop repeated points.
+  auto& ring = polygon.outer();
+  ring.erase(std::unique(ring.begin(), ring.end(), [](const BPoint& a, const BPoint& b) { return bg::distance(a, b) < 1e-9; }),
+             ring.end());
   bg::correct(polygon);
   return polygon;
 }
@@ -100,16 +104,20 @@ PolygonResult polygon_coverage(const FloatScene& scene, double chord, double ste
       const double expires = scene.t0 + s1 / scene.v_gv;
       std::vector<Entry> near;
       index.query(bgi::intersects(bg::return_envelope<BBox>(band)), std::back_inserter(near));
-      // What is left of the band after taking away every piece flown in time.
-      BMulti missed{band};
+      // The band's mapped part: the union of its intersections with every
+      // piece flown in time (subtracting pieces from the thin band directly
+      // made Boost.Geometry drop whole remainders on r200).
+      BMulti mapped;
       for (const auto& [box, id] : near) {
         if (pieces[id].done > expires) continue;
-        BMulti rest;
-        bg::difference(missed, pieces[id].polygon, rest);
-        missed = std::move(rest);
-        if (missed.empty()) break;
+        BMulti part, grown;
+        bg::intersection(band, pieces[id].polygon, part);
+        if (part.empty()) continue;
+        bg::union_(mapped, part, grown);
+        mapped = std::move(grown);
       }
-      out.failed_area += bg::area(missed);
+      const double missed_area = std::max(0.0, bg::area(band) - bg::area(mapped));
+      out.failed_area += missed_area;
       out.corridor_area += bg::area(band);
       ++out.bands;
     }

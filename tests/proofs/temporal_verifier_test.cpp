@@ -95,6 +95,93 @@ TEST(TemporalVerifier, BruteForceSamplesAgreeWithTheLateArea) {
   EXPECT_LE(p - 4 * sigma, r.late_area.hi_rational().convert_to<double>() / area) << "seed " << seed;
 }
 
+/// First time the footprint covers x on an arc leg, by scanning the UAV's
+/// angle in small steps and asking only "is x in the square there" (doubles:
+/// a statistical oracle, independent of the verifier's cover-time formula).
+std::optional<double> scanned_arc_cover(const ArcLeg& arc, double start, double v, double f, double px, double py) {
+  const double cx = arc.center.x.convert_to<double>(), cy = arc.center.y.convert_to<double>();
+  const double fx = arc.from.x.convert_to<double>() - cx, fy = arc.from.y.convert_to<double>() - cy;
+  const double rho = std::hypot(fx, fy), psi0 = std::atan2(fy, fx), total = arc_angle(arc).approx();
+  const double qx = px - cx, qy = py - cy;
+  if (std::abs(std::hypot(qx, qy) - rho) > f) return std::nullopt;
+  const int steps = 4000;
+  for (int i = 0; i <= steps; ++i) {
+    const double psi = psi0 + (arc.ccw ? 1 : -1) * total * i / steps;
+    const double radial = qx * std::cos(psi) + qy * std::sin(psi) - rho, tangential = -qx * std::sin(psi) + qy * std::cos(psi);
+    if (std::abs(radial) <= f / 2 && std::abs(tangential) <= f / 2) return start + rho * total * i / steps / v;
+  }
+  return std::nullopt;
+}
+
+TEST(TemporalVerifier, BruteForceOnACurvedPathAgreesWithTheLateArea) {
+  // r400: 200 m east from (0, 0), a left half-turn of radius 400 about
+  // (200, 400), 200 m west. s*(x) by hand: x on the first line, the angle on
+  // the arc, the distance back on the last line.
+  const Scenario sc = test::load_scenario(std::string(CLM_DATA_DIR) + "/r400.json");
+  const Plan plan = ClmPlanner().plan(sc);
+  TemporalOptions options;
+  options.tolerance_percent = Rational(1, 10);
+  const TemporalResult r = verify_at(sc, plan, options);
+  ASSERT_EQ(r.status, TemporalStatus::failed);
+  const UavTimeline timeline = uav_timeline(plan, sc);
+  const double pi = std::acos(-1.0);
+  const auto first_arc_length = [&](double x, double y) -> std::optional<double> {
+    if (x >= 0 && x <= 200 && std::abs(y) <= 200) return x;
+    const double r2 = std::hypot(x - 200, y - 400);
+    const double phi = std::atan2(y - 400, x - 200) + pi / 2;  // 0 at the arc's start, below the centre
+    if (x > 200 && std::abs(r2 - 400) <= 200 && phi >= 0 && phi <= pi) return 200 + 400 * phi;
+    if (x >= 0 && x <= 200 && std::abs(y - 800) <= 200) return 200 + 400 * pi + (200 - x);
+    return std::nullopt;
+  };
+  const std::uint64_t seed = 8;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> ux(-10, 810), uy(-210, 1010);
+  int inside = 0, late = 0;
+  while (inside < 1500) {
+    const double x = ux(rng), y = uy(rng);
+    const auto s = first_arc_length(x, y);
+    if (!s) continue;
+    ++inside;
+    const double expiry = (sc.f / sc.v_gv).convert_to<double>() + *s / sc.v_gv.convert_to<double>();
+    std::optional<double> cover;
+    for (std::size_t i = 0; i < plan.legs.size(); ++i) {
+      std::optional<double> t;
+      if (const auto* arc = std::get_if<ArcLeg>(&plan.legs[i])) {
+        t = scanned_arc_cover(*arc, timeline.legs[i].start.approx(), 25, 100, x, y);
+      } else if (const auto* line = std::get_if<LineLeg>(&plan.legs[i])) {
+        const double ax = line->from.x.convert_to<double>(), ay = line->from.y.convert_to<double>();
+        const double bx = line->to.x.convert_to<double>(), by = line->to.y.convert_to<double>();
+        const double length = std::hypot(bx - ax, by - ay), tx = (bx - ax) / length, ty = (by - ay) / length;
+        const double along = (x - ax) * tx + (y - ay) * ty, across = -(x - ax) * ty + (y - ay) * tx;
+        if (std::abs(across) <= 50 && along >= -50 && along <= length + 50) {
+          t = timeline.legs[i].start.approx() + std::max(0.0, along - 50) / 25;
+        }
+      }
+      if (t && (!cover || *t < *cover)) cover = t;
+    }
+    if (cover && *cover > expiry) ++late;
+  }
+  const double p = static_cast<double>(late) / inside;
+  const double sigma = std::sqrt(std::max(p * (1 - p), 1e-4) / inside);
+  const double corridor_area = (200 + 400 * pi + 200) * 400;
+  EXPECT_GT(late, 0);
+  EXPECT_GE(p + 4 * sigma, r.late_area.lo_rational().convert_to<double>() / corridor_area) << "seed " << seed;
+  EXPECT_LE(p - 4 * sigma, r.late_area.hi_rational().convert_to<double>() / corridor_area) << "seed " << seed;
+}
+
+TEST(TemporalVerifier, ThreadCountDoesNotChangeTheResult) {
+  const Scenario sc = straight_scenario(400, 100, 20, 6);
+  const Plan plan = ClmPlanner().plan(sc);
+  TemporalOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  one.tolerance_percent = two.tolerance_percent = Rational(1, 100);
+  const TemporalResult a = verify_at(sc, plan, one), b = verify_at(sc, plan, two);
+  EXPECT_EQ(a.late_area.lo_rational(), b.late_area.lo_rational());
+  EXPECT_EQ(a.late_area.hi_rational(), b.late_area.hi_rational());
+  EXPECT_EQ(a.chunk_evaluations, b.chunk_evaluations);
+}
+
 TEST(TemporalVerifier, FailureWitnessIsOnTheDeadlineAndUnmappedThen) {
   const Scenario sc = straight_scenario(400, 100, 20, 12);
   const Plan plan = ClmPlanner().plan(sc);
