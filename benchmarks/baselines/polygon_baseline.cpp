@@ -20,6 +20,8 @@ using BPolygon = bg::model::polygon<BPoint>;  // clockwise, closed
 using BMulti = bg::model::multi_polygon<BPolygon>;
 using BBox = bg::model::box<BPoint>;
 
+constexpr double kCentreGap = 0.01;
+
 /// Angle step whose chord stays within `chord` of a circle of radius r.
 double angle_step(double r, double chord) { return 2 * std::acos(std::max(-1.0, 1 - chord / std::max(r, chord))); }
 
@@ -67,16 +69,22 @@ BPolygon band_on_piece(const FloatScene& scene, std::size_t i, double s0, double
     const double angle = (s1 - s0) / piece.radius;
     parts = std::max(1L, static_cast<long>(std::ceil(angle / angle_step(piece.radius + scene.w / 2, chord))));
   }
+  // A pie slice (R = w/2) would meet every other slice at the arc's centre,
+  // where the inner transit's footprints have edges too: Boost.Geometry
+  // dropped whole remainders there, so the slice stops 1 cm short of it.
+  double right = -scene.w / 2, left = scene.w / 2;
+  if (piece.is_arc && piece.radius - scene.w / 2 < kCentreGap) {
+    (piece.sign > 0 ? left : right) = piece.sign * (piece.radius - kCentreGap);
+  }
   BPolygon polygon;
   for (long k = 0; k <= parts; ++k) {
-    const XY p = scene.at(i, s0 + (s1 - s0) * k / parts, -scene.w / 2);
+    const XY p = scene.at(i, s0 + (s1 - s0) * k / parts, right);
     polygon.outer().emplace_back(p.x, p.y);
   }
   for (long k = parts; k >= 0; --k) {
-    const XY p = scene.at(i, s0 + (s1 - s0) * k / parts, scene.w / 2);
+    const XY p = scene.at(i, s0 + (s1 - s0) * k / parts, left);
     polygon.outer().emplace_back(p.x, p.y);
   }
-  // A pie slice (R = w/2) repeats the centre: drop repeated points.
   auto& ring = polygon.outer();
   ring.erase(std::unique(ring.begin(), ring.end(), [](const BPoint& a, const BPoint& b) { return bg::distance(a, b) < 1e-9; }),
              ring.end());
@@ -104,19 +112,19 @@ PolygonResult polygon_coverage(const FloatScene& scene, double chord, double ste
       const double expires = scene.t0 + s1 / scene.v_gv;
       std::vector<Entry> near;
       index.query(bgi::intersects(bg::return_envelope<BBox>(band)), std::back_inserter(near));
-      // The band's mapped part: the union of its intersections with every
-      // piece flown in time (subtracting pieces from the thin band directly
-      // made Boost.Geometry drop whole remainders on r200).
-      BMulti mapped;
+      // What is left of the band after taking away every piece flown in
+      // time. (Uniting the pieces' parts of the band first lost area: their
+      // edges along the band's edges coincide, a known weak spot of
+      // floating-point overlays.)
+      BMulti missed{band};
       for (const auto& [box, id] : near) {
         if (pieces[id].done > expires) continue;
-        BMulti part, grown;
-        bg::intersection(band, pieces[id].polygon, part);
-        if (part.empty()) continue;
-        bg::union_(mapped, part, grown);
-        mapped = std::move(grown);
+        BMulti rest;
+        bg::difference(missed, pieces[id].polygon, rest);
+        missed = std::move(rest);
+        if (missed.empty()) break;
       }
-      const double missed_area = std::max(0.0, bg::area(band) - bg::area(mapped));
+      const double missed_area = bg::area(missed);
       out.failed_area += missed_area;
       out.corridor_area += bg::area(band);
       ++out.bands;
