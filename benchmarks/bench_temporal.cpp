@@ -1,4 +1,4 @@
-/// \file Temporal verification (issue 5): chunked check of A(s_dl(t)) in M(t)
+/// \file Temporal verification (issue 5): cell-by-cell check of A(s_dl(t)) in M(t)
 /// with the coverage enclosure, on data scenarios at a few speeds.
 
 #include "app/io/scenario_reader.h"
@@ -10,7 +10,8 @@
 
 namespace {
 
-void BM_Temporal(benchmark::State& state, const char* name, const char* planner, int v_uav, bool status_only) {
+void BM_Temporal(benchmark::State& state, const char* name, const char* planner, int v_uav, bool status_only,
+                 std::size_t threads = 0) {
   clm::Scenario scenario = clm::read_scenario_file(std::string(CLM_DATA_DIR) + "/" + name + ".json", {});
   scenario.planner = planner;
   scenario.v_uav = v_uav;
@@ -19,6 +20,7 @@ void BM_Temporal(benchmark::State& state, const char* name, const char* planner,
   const clm::SpatialResult spatial = clm::verify_spatial(corridor, plan, scenario.f);
   clm::TemporalOptions options;
   options.status_only = status_only;
+  options.threads = threads;
   clm::TemporalResult result;
   for (auto _ : state) {
     result = clm::verify_temporal(corridor, plan, scenario, spatial, options);
@@ -29,6 +31,7 @@ void BM_Temporal(benchmark::State& state, const char* name, const char* planner,
   state.counters["peak_MiB"] = clm::bench::peak_memory_mib();
 }
 BENCHMARK_CAPTURE(BM_Temporal, r200_certified_25, "r200", "clm-certified", 25, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Temporal, r200_certified_25_one_thread, "r200", "clm-certified", 25, false, 1)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Temporal, r200_certified_25_status, "r200", "clm-certified", 25, true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Temporal, r200_certified_40, "r200", "clm-certified", 40, false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Temporal, random_certified_40, "random", "clm-certified", 40, false)->Unit(benchmark::kMillisecond);

@@ -6,7 +6,7 @@
 // and each one's time relative to clm, as one table. Every measurement runs
 // in its own child process so that its peak memory is its own.
 //
-//   bench_scenarios [--tol PP] [--only NAME,...] [--km 2,5,10,20]
+//   bench_scenarios [--tol PP] [--only NAME,...] [--km 2,5,10,20] [--clm-only 1]
 
 #include "app/io/number_text.h"
 #include "app/io/scenario_reader.h"
@@ -102,11 +102,17 @@ int main(int argc, char** argv) {
   clm::Rational tol(1, 1000);
   std::vector<std::string> only;
   std::vector<std::string> kms = {"2", "5", "10", "20"};
+  bool clm_only = false;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
     if (flag == "--tol") tol = clm::parse_rational_text(value, "--tol");
     else if (flag == "--only") only = split_list(value);
     else if (flag == "--km") kms = split_list(value);
+    else if (flag == "--clm-only") clm_only = value == "1";
+    else {
+      std::cerr << "bench_scenarios: unknown option " << flag << "\n";
+      return 2;
+    }
   }
   std::vector<clm::Scenario> scenarios;
   std::vector<std::filesystem::path> files;
@@ -132,9 +138,12 @@ int main(int argc, char** argv) {
     const clm::Plan plan = clm::make_planner(scenario.planner)->plan(scenario);
     const Measured exact = in_child([&] { return clm_coverage(scenario, plan, tol); });
     const clm::baseline::FloatScene scene(scenario, plan);
-    const Measured coarse = in_child([&] { return fixed(clm::baseline::raster_coverage(scene, 1.0).coverage_percent, 4); });
-    const Measured fine = in_child([&] { return fixed(clm::baseline::raster_coverage(scene, 0.25).coverage_percent, 4); });
-    const Measured polygon = in_child([&] { return fixed(clm::baseline::polygon_coverage(scene).coverage_percent, 4); });
+    Measured coarse, fine, polygon;
+    if (!clm_only) {
+      coarse = in_child([&] { return fixed(clm::baseline::raster_coverage(scene, 1.0).coverage_percent, 4); });
+      fine = in_child([&] { return fixed(clm::baseline::raster_coverage(scene, 0.25).coverage_percent, 4); });
+      polygon = in_child([&] { return fixed(clm::baseline::polygon_coverage(scene).coverage_percent, 4); });
+    }
     const auto row = [&](const Measured& m, bool ratio) {
       std::string cells = m.ok ? fixed(m.seconds, 2) + " | " + fixed(m.peak_mib, 0) + " | " + m.coverage : "failed | | ";
       if (ratio) cells += " | " + (m.ok && exact.ok ? fixed(m.seconds / exact.seconds, 2) : std::string("-"));

@@ -3,6 +3,7 @@
 #include "geometry/input_error.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace clm {
 
@@ -45,6 +46,9 @@ Box sweep_box(const Path& path, const Rational& w, std::size_t piece, const Rati
 
 Region sweep_of_band(const Path& path, std::size_t piece, const Rational& from_at, const Rational& to_at,
                      const OffsetBand& band) {
+  // Rectangles and annular sectors under a half turn with lo < hi and
+  // from_at < to_at are simple and counter-clockwise by construction.
+  if (!(band.lo < band.hi) || !(from_at < to_at)) throw std::invalid_argument("sweep_of_band: empty band");
   if (!path.is_arc(piece)) {
     const Frame a = path.frame_at({piece, from_at});
     const Frame b = path.frame_at({piece, to_at});
@@ -53,7 +57,7 @@ Region sweep_of_band(const Path& path, std::size_t piece, const Rational& from_a
     loop.line_to(b.point + band.hi * b.normal());
     loop.line_to(a.point + band.hi * a.normal());
     loop.line_to(loop.start);
-    return Region::from_loop(loop);
+    return Region::from_trusted_loop(loop);
   }
   const ArcPiece& arc = path.arc(piece);
   const Point2 c = path.arc_center(piece);
@@ -70,7 +74,7 @@ Region sweep_of_band(const Path& path, std::size_t piece, const Rational& from_a
     loop.arc_to(at_radius(c, u0, inner), c, false);
   }
   loop.line_to(loop.start);
-  return Region::from_loop(loop);
+  return Region::from_trusted_loop(loop);
 }
 
 Box band_box(const Path& path, std::size_t piece, const Rational& from_at, const Rational& to_at, const OffsetBand& band) {

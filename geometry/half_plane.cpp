@@ -38,10 +38,11 @@ Region from_convex(const std::vector<Point2>& polygon) {
     const Point2& next = distinct[(i + 1) % distinct.size()];
     if (cross(distinct[i] - prev, next - distinct[i]) != 0) corners.push_back(distinct[i]);
   }
+  // Convex and counter-clockwise (checked exactly above): no CGAL validation.
   Loop loop{corners.front(), {}};
   for (std::size_t i = 1; i < corners.size(); ++i) loop.line_to(corners[i]);
   loop.line_to(corners.front());
-  return Region::from_loop(loop);
+  return Region::from_trusted_loop(loop);
 }
 
 }  // namespace

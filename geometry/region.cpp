@@ -205,6 +205,19 @@ Region Region::from_loop(const Loop& loop) {
   return Region(std::move(impl));
 }
 
+Region Region::from_trusted_loop(const Loop& loop) {
+  if (loop.edges.empty() || loop.edges.back().to != loop.start) throw std::invalid_argument("Region: loop is not closed");
+  Polygon polygon;
+  Point2 from = loop.start;
+  for (const auto& edge : loop.edges) {
+    append_x_monotone(edge_curve(from, edge), polygon);
+    from = edge.to;
+  }
+  auto impl = std::make_unique<Impl>();
+  impl->set.insert(polygon);
+  return Region(std::move(impl));
+}
+
 Region Region::join_all(const std::vector<Region>& parts) {
   std::vector<PolygonWithHoles> polygons;
   for (const auto& part : parts) part.impl_->set.polygons_with_holes(std::back_inserter(polygons));

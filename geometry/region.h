@@ -74,6 +74,11 @@ class Region {
   /// its circle, or the result is not a valid counter-clockwise polygon
   /// (CGAL_NOTES pitfalls 4-6).
   static Region from_loop(const Loop& loop);
+  /// The same for loops that are simple and counter-clockwise by
+  /// construction (a convex polygon whose orientation the caller checked
+  /// exactly, a corridor cell): skips CGAL's validity sweep and the certified
+  /// orientation, which cost a third of the temporal verifier's time.
+  static Region from_trusted_loop(const Loop& loop);
   /// Union of many regions, aggregated (divide and conquer) in one call.
   static Region join_all(const std::vector<Region>& parts);
 
