@@ -85,8 +85,10 @@ std::string clm_coverage(const clm::Scenario& scenario, const clm::Plan& plan, c
   clm::TemporalOptions options;
   options.tolerance_percent = tol;
   const clm::TemporalResult r = clm::verify_temporal(corridor, plan, scenario, spatial, options);
-  return "[" + r.coverage_percent.lo_decimal(7) + ", " + r.coverage_percent.hi_decimal(7) + "]" +
-         (r.reason.empty() ? "" : " (budget)");
+  std::ostringstream text;
+  text << "[" << r.coverage_percent.lo_decimal(7) << ", " << r.coverage_percent.hi_decimal(7) << "]";
+  if (!r.reason.empty()) text << " (budget)";
+  return text.str();
 }
 
 std::vector<std::string> split_list(const std::string& text) {
@@ -145,9 +147,16 @@ int main(int argc, char** argv) {
       polygon = in_child([&] { return fixed(clm::baseline::polygon_coverage(scene).coverage_percent, 4); });
     }
     const auto row = [&](const Measured& m, bool ratio) {
-      std::string cells = m.ok ? fixed(m.seconds, 2) + " | " + fixed(m.peak_mib, 0) + " | " + m.coverage : "failed | | ";
-      if (ratio) cells += " | " + (m.ok && exact.ok ? fixed(m.seconds / exact.seconds, 2) : std::string("-"));
-      return cells;
+      std::ostringstream cells;
+      if (clm_only && &m != &exact) {
+        cells << "- | - | -" << (ratio ? " | -" : "");
+      } else if (!m.ok) {
+        cells << "failed | | " << (ratio ? " | -" : "");
+      } else {
+        cells << fixed(m.seconds, 2) << " | " << fixed(m.peak_mib, 0) << " | " << m.coverage;
+        if (ratio) cells << " | " << (exact.ok ? fixed(m.seconds / exact.seconds, 2) : std::string("-"));
+      }
+      return cells.str();
     };
     const std::size_t traversals = plan.traversals.size();
     std::cout << "| " << scenario.name << " | " << traversals << " | " << row(exact, false) << " | "
