@@ -31,11 +31,11 @@ void BM_Temporal(benchmark::State& state, const char* name, const char* planner,
   state.counters["coverage_width_pp"] = result.coverage_percent.width();
   state.counters["peak_MiB"] = clm::bench::peak_memory_mib();
 }
-BENCHMARK_CAPTURE(BM_Temporal, r200_certified_25, "r200", "clm-certified", 25, false)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Temporal, r200_certified_25_one_thread, "r200", "clm-certified", 25, false, 1)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Temporal, r200_certified_25_status, "r200", "clm-certified", 25, true)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Temporal, r200_certified_40, "r200", "clm-certified", 40, false)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_Temporal, random_certified_40, "random", "clm-certified", 40, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Temporal, r200_certified_25, "r200", "clm-certified", 25, false)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Temporal, r200_certified_25_one_thread, "r200", "clm-certified", 25, false, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Temporal, r200_certified_25_status, "r200", "clm-certified", 25, true)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Temporal, r200_certified_40, "r200", "clm-certified", 40, false)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_Temporal, random_certified_40, "random", "clm-certified", 40, false)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 /// Scaling: complete plans (clm-certified at 40 m/s) on random paths of
 /// 2 to 20 km; the counter s_per_traversal should stay flat.
@@ -57,7 +57,7 @@ void BM_TemporalScaling(benchmark::State& state) {
                                                                           benchmark::Counter::kInvert);
   state.counters["peak_MiB"] = clm::bench::peak_memory_mib();
 }
-BENCHMARK(BM_TemporalScaling)->Arg(2000)->Arg(5000)->Arg(10000)->Arg(20000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TemporalScaling)->Arg(2000)->Arg(5000)->Arg(10000)->Arg(20000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
