@@ -96,7 +96,7 @@ int run_verify(const std::vector<std::string>& args, std::ostream& out) {
   add_scenario_inputs(cl, "verify this plan file instead of the scenario's planner's plan");
   cl.add_flag("spatial-only", "skip the temporal part");
   cl.add_option("tol", "largest width of the coverage-percent enclosure, percentage points (default 0.001)");
-  cl.add_option("max-cells", "most corridor cells the temporal part evaluates before it reports what it has (default 20000)");
+  cl.add_option("max-cells", "most corridor cells the temporal part evaluates before it reports what it has (default 100000)");
   cl.parse(1);
   TemporalOptions options;
   if (const auto cells = cl.option("max-cells")) options.max_chunk_evaluations = parse_whole_number(*cells, "--max-cells", 1, 100000000);

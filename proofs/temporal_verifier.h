@@ -17,7 +17,7 @@ struct TemporalOptions {
   Rational tolerance_percent{1, 1000};
   /// Most corridor cells evaluated before giving up ("undecided", or an
   /// enclosure wider than asked, with the reason).
-  std::size_t max_chunk_evaluations = 20000;
+  std::size_t max_chunk_evaluations = 100000;
   /// Stop as soon as the status is certain, without narrowing the coverage
   /// enclosure (for speed searches).
   bool status_only = false;

@@ -152,7 +152,9 @@ TEST(PlannerHarness, EveryPlannerOnEveryScenario) {
       EXPECT_NO_THROW(check_plan(plan, sc.path)) << name << " on " << sc.name;
       const SpatialResult r = verify_spatial(corridor, plan, sc.f);
       EXPECT_NE(r.gap_free, Certainty::undecided) << name << " on " << sc.name << ": " << r.reason;
-      if (name == "clm-certified") EXPECT_EQ(r.gap_free, Certainty::yes) << sc.name << ": " << r.gap_area.text();
+      if (name == "clm-certified") {
+        EXPECT_EQ(r.gap_free, Certainty::yes) << sc.name << ": " << r.gap_area.text();
+      }
     }
   }
 }

@@ -209,7 +209,9 @@ TEST(TemporalVerifier, CoverageDoesNotDecreaseWithSpeed) {
   for (int v : {16, 19, 22, 25, 28}) {
     sc.v_uav = v;
     const Interval c = verify_at(sc, plan, options).coverage_percent;
-    if (previous) EXPECT_FALSE(c.is_certainly_less_than(*previous)) << v << " m/s: " << c.text();
+    if (previous) {
+      EXPECT_FALSE(c.is_certainly_less_than(*previous)) << v << " m/s: " << c.text();
+    }
     previous = c;
   }
   EXPECT_TRUE(previous->contains(100));
