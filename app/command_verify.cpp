@@ -48,7 +48,7 @@ nlohmann::json temporal_json(const TemporalResult& r) {
                         {"never_area", interval_json(r.never_area)},
                         {"timely", certainty_json(r.timely)},
                         {"first_failure", nullptr},
-                        {"chunks_evaluated", r.chunk_evaluations}};
+                        {"cells_evaluated", r.cell_evaluations}};
   if (r.first_failure) {
     out["first_failure"] = {{"time", interval_json(r.first_failure->time)}, {"witness", point_json(r.first_failure->witness)}};
   }
@@ -99,7 +99,7 @@ int run_verify(const std::vector<std::string>& args, std::ostream& out) {
   cl.add_option("max-cells", "most corridor cells the temporal part evaluates before it reports what it has (default 100000)");
   cl.parse(1);
   TemporalOptions options;
-  if (const auto cells = cl.option("max-cells")) options.max_chunk_evaluations = parse_whole_number(*cells, "--max-cells", 1, 100000000);
+  if (const auto cells = cl.option("max-cells")) options.max_cell_evaluations = parse_whole_number(*cells, "--max-cells", 1, 100000000);
   if (const auto tol = cl.option("tol")) {
     options.tolerance_percent = parse_rational_text(*tol, "--tol");
     if (options.tolerance_percent <= 0) throw InputError("--tol", "must be > 0");

@@ -27,7 +27,7 @@ void BM_Temporal(benchmark::State& state, const char* name, const char* planner,
     result = clm::verify_temporal(corridor, plan, scenario, spatial, options);
     benchmark::DoNotOptimize(result.coverage_percent.approx());
   }
-  state.counters["chunks"] = static_cast<double>(result.chunk_evaluations);
+  state.counters["cells"] = static_cast<double>(result.cell_evaluations);
   state.counters["coverage_width_pp"] = result.coverage_percent.width();
   state.counters["peak_MiB"] = clm::bench::peak_memory_mib();
 }
@@ -50,7 +50,7 @@ void BM_TemporalScaling(benchmark::State& state) {
     result = clm::verify_temporal(corridor, plan, scenario, spatial);
     benchmark::DoNotOptimize(result.coverage_percent.approx());
   }
-  state.counters["cells"] = static_cast<double>(result.chunk_evaluations);
+  state.counters["cells"] = static_cast<double>(result.cell_evaluations);
   state.counters["complete"] = result.status == clm::TemporalStatus::complete ? 1 : 0;
   state.counters["s_per_traversal"] =  // seconds: (time per iteration) / traversals
       benchmark::Counter(static_cast<double>(plan.traversals.size()), benchmark::Counter::kIsIterationInvariantRate |

@@ -18,9 +18,9 @@ namespace clm {
 
 namespace {
 
-/// One cell of the corridor: a chunk of a single piece between two path
+/// One cell of the corridor: a cell of a single piece between two path
 /// parameters and two offsets, and what it showed.
-struct Chunk {
+struct Cell {
   std::size_t piece;
   Rational from_at;
   Rational to_at;
@@ -28,36 +28,36 @@ struct Chunk {
   Interval late_lo;  ///< area certainly late
   Interval late_hi;  ///< area possibly late
   std::optional<Point2> late_witness;
-  /// The chunk's eventually-mapped part (kept so that halves start from it).
+  /// The cell's eventually-mapped part (kept so that halves start from it).
   std::shared_ptr<const Region> eventually;
   double width() const { return late_hi.approx() - late_lo.approx(); }
 };
 
-class ChunkEvaluator {
+class CellEvaluator {
  public:
-  ChunkEvaluator(const Corridor& corridor, const Scenario& scenario, const MappedAtTime& mapped)
+  CellEvaluator(const Corridor& corridor, const Scenario& scenario, const MappedAtTime& mapped)
       : corridor_(corridor), scenario_(scenario), mapped_(mapped), t0_(scenario.f / scenario.v_gv) {}
 
   /// Expiry time of arc length s: t0 + s / v_gv.
   Interval expiry(const Interval& s) const { return Interval(t0_) + s / Interval(scenario_.v_gv); }
 
-  void evaluate(Chunk& c) const {
+  void evaluate(Cell& c) const {
     const Path& path = corridor_.path();
     const Box box = band_box(path, c.piece, c.from_at, c.to_at, c.band);
     const Region span = sweep_of_band(path, c.piece, c.from_at, c.to_at, c.band);
     if (c.eventually) {
-      // A part of a chunk already evaluated: its part of the parent's.
+      // A part of a cell already evaluated: its part of the parent's.
       c.eventually = std::make_shared<const Region>(span.intersected(*c.eventually));
     } else {
-      // Points of earlier pieces expire earlier: they belong to those chunks.
-      Region chunk = span;
+      // Points of earlier pieces expire earlier: they belong to those cells.
+      Region cell = span;
       std::vector<Region> earlier;
       for (std::size_t j = 0; j + 1 < c.piece; ++j) {
         if (sweep_box(path, corridor_.w(), j, 0, path.at_limit(j)).overlaps(box)) earlier.push_back(corridor_.piece_region(j));
       }
-      if (!earlier.empty()) chunk = chunk.minus(Region::join_all(earlier));
+      if (!earlier.empty()) cell = cell.minus(Region::join_all(earlier));
       // Only points mapped at some time can be late; the others are gaps.
-      c.eventually = std::make_shared<const Region>(chunk.intersected(mapped_.eventually(box)));
+      c.eventually = std::make_shared<const Region>(cell.intersected(mapped_.eventually(box)));
     }
     const Region& eventually = *c.eventually;
     c.late_lo = c.late_hi = Interval();
@@ -99,7 +99,7 @@ class ChunkEvaluator {
   std::pair<Region, Region> timely_brackets(std::size_t piece, const Box& box, const Rational& t_a,
                                             const Rational& t_b) const {
     const auto expiry_near = expiry_jet(piece, box);
-    // Everything is cut to the box first: the chunk lies in it, and small
+    // Everything is cut to the box first: the cell lies in it, and small
     // pieces join much faster than whole swaths.
     const Region near = box_region(box);
     const Region start = mapped_.start_square().intersected(near);
@@ -135,8 +135,8 @@ class ChunkEvaluator {
   Rational t0_;
 };
 
-/// Along-path length and width of a chunk, for choosing how to split it.
-std::pair<double, double> chunk_extent(const Path& path, const Chunk& c) {
+/// Along-path length and width of a cell, for choosing how to split it.
+std::pair<double, double> cell_extent(const Path& path, const Cell& c) {
   double along = (path.arc_length_at({c.piece, c.to_at}) - path.arc_length_at({c.piece, c.from_at})).approx();
   if (path.is_arc(c.piece)) {
     const auto& arc = path.arc(c.piece);
@@ -146,9 +146,9 @@ std::pair<double, double> chunk_extent(const Path& path, const Chunk& c) {
   return {along, (c.band.hi - c.band.lo).convert_to<double>()};
 }
 
-/// Initial chunks: every piece cut into cells of at most about f by f.
-std::vector<Chunk> initial_chunks(const Path& path, const Rational& w, const Rational& f) {
-  std::vector<Chunk> out;
+/// Initial cells: every piece cut into cells of at most about f by f.
+std::vector<Cell> initial_cells(const Path& path, const Rational& w, const Rational& f) {
+  std::vector<Cell> out;
   const double fd = f.convert_to<double>();
   const auto bands = static_cast<long>(std::max(1.0, std::ceil(w.convert_to<double>() / fd)));
   for (std::size_t i = 0; i < path.piece_count(); ++i) {
@@ -165,10 +165,10 @@ std::vector<Chunk> initial_chunks(const Path& path, const Rational& w, const Rat
   return out;
 }
 
-/// Splits a chunk in two across its longer side; `c` keeps the first half.
-Chunk split(const Path& path, Chunk& c) {
-  Chunk second = c;
-  const auto [along, across] = chunk_extent(path, c);
+/// Splits a cell in two across its longer side; `c` keeps the first half.
+Cell split(const Path& path, Cell& c) {
+  Cell second = c;
+  const auto [along, across] = cell_extent(path, c);
   if (along >= across) {
     const Rational mid = (c.from_at + c.to_at) / 2;
     c.to_at = mid;
@@ -184,11 +184,11 @@ Chunk split(const Path& path, Chunk& c) {
 /// Cells refined per round.
 constexpr std::size_t kBatch = 16;
 
-/// Evaluates chunks[i] for every i in `which` on up to `threads` threads
+/// Evaluates cells[i] for every i in `which` on up to `threads` threads
 /// (0: one per core). CGAL's lazy exact kernel is thread-safe for shared
 /// read-only objects (CGAL 5.5, CGAL_HAS_THREADS); each cell writes only
-/// its own Chunk.
-void evaluate_in_parallel(const ChunkEvaluator& evaluator, std::vector<Chunk>& chunks, std::vector<std::size_t> which,
+/// its own Cell.
+void evaluate_in_parallel(const CellEvaluator& evaluator, std::vector<Cell>& cells, std::vector<std::size_t> which,
                           std::size_t threads) {
   if (threads == 0) threads = std::max(1U, std::thread::hardware_concurrency());
   threads = std::min(threads, which.size());
@@ -198,7 +198,7 @@ void evaluate_in_parallel(const ChunkEvaluator& evaluator, std::vector<Chunk>& c
   const auto work = [&] {
     for (std::size_t k; (k = next++) < which.size();) {
       try {
-        evaluator.evaluate(chunks[which[k]]);
+        evaluator.evaluate(cells[which[k]]);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(error_mutex);
         if (!error) error = std::current_exception();
@@ -215,15 +215,15 @@ void evaluate_in_parallel(const ChunkEvaluator& evaluator, std::vector<Chunk>& c
   if (error) std::rethrow_exception(error);
 }
 
-void evaluate_in_parallel(const ChunkEvaluator& evaluator, std::vector<Chunk>& chunks, std::size_t from, std::size_t threads) {
-  std::vector<std::size_t> which(chunks.size() - from);
+void evaluate_in_parallel(const CellEvaluator& evaluator, std::vector<Cell>& cells, std::size_t from, std::size_t threads) {
+  std::vector<std::size_t> which(cells.size() - from);
   std::iota(which.begin(), which.end(), from);
-  evaluate_in_parallel(evaluator, chunks, std::move(which), threads);
+  evaluate_in_parallel(evaluator, cells, std::move(which), threads);
 }
 
-Interval sum_of(const std::vector<Chunk>& chunks, bool upper) {
+Interval sum_of(const std::vector<Cell>& cells, bool upper) {
   Interval total;
-  for (const auto& c : chunks) total += upper ? c.late_hi : c.late_lo;
+  for (const auto& c : cells) total += upper ? c.late_hi : c.late_lo;
   return total;
 }
 
@@ -243,53 +243,53 @@ TemporalResult verify_temporal(const Corridor& corridor, const Plan& plan, const
     out.reason = std::string("swath not exactly representable: ") + e.what();
     return out;
   }
-  const ChunkEvaluator evaluator(corridor, scenario, *mapped);
-  std::vector<Chunk> chunks = initial_chunks(corridor.path(), corridor.w(), scenario.f);
-  evaluate_in_parallel(evaluator, chunks, 0, options.threads);
-  out.chunk_evaluations = chunks.size();
+  const CellEvaluator evaluator(corridor, scenario, *mapped);
+  std::vector<Cell> cells = initial_cells(corridor.path(), corridor.w(), scenario.f);
+  evaluate_in_parallel(evaluator, cells, 0, options.threads);
+  out.cell_evaluations = cells.size();
 
   const Interval corridor_area = corridor.region().area().value();
   const double tol_area = options.tolerance_percent.convert_to<double>() / 100 * corridor_area.approx();
   // Refine where the late area is least known, a fixed batch of the widest
   // cells at a time (the same cells whatever the thread count), until every
   // cell is decided and the coverage enclosure is narrow enough.
-  while (out.chunk_evaluations + 2 <= options.max_chunk_evaluations) {
-    const bool any_failed = std::any_of(chunks.begin(), chunks.end(), [](const Chunk& c) { return c.late_witness.has_value(); });
-    const double width = sum_of(chunks, true).approx() - sum_of(chunks, false).approx();
+  while (out.cell_evaluations + 2 <= options.max_cell_evaluations) {
+    const bool any_failed = std::any_of(cells.begin(), cells.end(), [](const Cell& c) { return c.late_witness.has_value(); });
+    const double width = sum_of(cells, true).approx() - sum_of(cells, false).approx();
     if (any_failed && (width <= tol_area || options.status_only)) break;  // failure certain, percent narrow enough
-    const std::size_t batch = std::min(kBatch, (options.max_chunk_evaluations - out.chunk_evaluations) / 2);
-    std::vector<std::size_t> order(chunks.size());
+    const std::size_t batch = std::min(kBatch, (options.max_cell_evaluations - out.cell_evaluations) / 2);
+    std::vector<std::size_t> order(cells.size());
     std::iota(order.begin(), order.end(), 0);
     const std::size_t picked = std::min(batch, order.size());
     std::partial_sort(order.begin(), order.begin() + static_cast<long>(picked), order.end(),
-                      [&](std::size_t a, std::size_t b) { return chunks[a].width() > chunks[b].width(); });
+                      [&](std::size_t a, std::size_t b) { return cells[a].width() > cells[b].width(); });
     std::vector<std::size_t> targets;
-    for (std::size_t k = 0; k < picked && chunks[order[k]].width() > 0; ++k) targets.push_back(order[k]);
+    for (std::size_t k = 0; k < picked && cells[order[k]].width() > 0; ++k) targets.push_back(order[k]);
     if (targets.empty()) break;  // every cell decided exactly
-    const std::size_t first_new = chunks.size();
-    for (const std::size_t i : targets) chunks.push_back(split(corridor.path(), chunks[i]));
+    const std::size_t first_new = cells.size();
+    for (const std::size_t i : targets) cells.push_back(split(corridor.path(), cells[i]));
     targets.resize(targets.size() * 2);
     std::iota(targets.begin() + static_cast<long>(targets.size() / 2), targets.end(), first_new);
-    evaluate_in_parallel(evaluator, chunks, targets, options.threads);
-    out.chunk_evaluations += targets.size();
+    evaluate_in_parallel(evaluator, cells, targets, options.threads);
+    out.cell_evaluations += targets.size();
   }
 
   out.never_area = spatial.gap_area;
-  out.late_area = hull(sum_of(chunks, false), sum_of(chunks, true));
+  out.late_area = hull(sum_of(cells, false), sum_of(cells, true));
   const Interval failed = out.never_area + out.late_area;
   out.coverage_percent = Interval(Rational(100)) * (Interval(Rational(1)) - failed / corridor_area);
 
-  const bool any_possibly_late = std::any_of(chunks.begin(), chunks.end(), [](const Chunk& c) { return c.late_hi.hi_rational() > 0; });
-  const auto first_late = std::find_if(chunks.begin(), chunks.end(), [](const Chunk& c) { return c.late_witness.has_value(); });
-  out.timely = first_late != chunks.end() ? Certainty::no : (any_possibly_late ? Certainty::undecided : Certainty::yes);
+  const bool any_possibly_late = std::any_of(cells.begin(), cells.end(), [](const Cell& c) { return c.late_hi.hi_rational() > 0; });
+  const auto first_late = std::find_if(cells.begin(), cells.end(), [](const Cell& c) { return c.late_witness.has_value(); });
+  out.timely = first_late != cells.end() ? Certainty::no : (any_possibly_late ? Certainty::undecided : Certainty::yes);
 
-  // The earliest failure among the first late chunk and the gaps.
+  // The earliest failure among the first late cell and the gaps.
   const auto expiry_of = [&](const Point2& x) -> std::optional<Interval> {
     const auto s = first_arc_length(corridor, {Interval(x.x), Interval(x.y), x});
     if (!s) return std::nullopt;
     return evaluator.expiry(*s);
   };
-  for (const auto& c : chunks) {
+  for (const auto& c : cells) {
     if (!c.late_witness) continue;
     const auto t = expiry_of(*c.late_witness);
     if (t && (!out.first_failure || t->is_certainly_less_than(out.first_failure->time))) {
@@ -309,12 +309,12 @@ TemporalResult verify_temporal(const Corridor& corridor, const Plan& plan, const
     out.status = TemporalStatus::complete;
   } else {
     out.status = TemporalStatus::undecided;
-    out.reason = "chunk budget of " + std::to_string(options.max_chunk_evaluations) + " evaluations spent with " +
+    out.reason = "cell budget of " + std::to_string(options.max_cell_evaluations) + " evaluations spent with " +
                  out.late_area.text() + " m^2 possibly late and none certainly late";
   }
   if (out.reason.empty() && !options.status_only &&
       out.coverage_percent.width() > options.tolerance_percent.convert_to<double>()) {
-    out.reason = "coverage enclosure wider than asked after the chunk budget";
+    out.reason = "coverage enclosure wider than asked after the cell budget";
   }
   return out;
 }

@@ -17,7 +17,7 @@ struct TemporalOptions {
   Rational tolerance_percent{1, 1000};
   /// Most corridor cells evaluated before giving up ("undecided", or an
   /// enclosure wider than asked, with the reason).
-  std::size_t max_chunk_evaluations = 100000;
+  std::size_t max_cell_evaluations = 100000;
   /// Stop as soon as the status is certain, without narrowing the coverage
   /// enclosure (for speed searches).
   bool status_only = false;
@@ -40,7 +40,7 @@ struct TemporalResult {
   Interval never_area;  ///< never mapped: the spatial gaps
   std::optional<FailureWitness> first_failure;
   std::string reason;  ///< why undecided, or why the enclosure is wider than asked
-  std::size_t chunk_evaluations = 0;
+  std::size_t cell_evaluations = 0;
 };
 
 /// Decides completeness by cells of the corridor: a cell lies on one piece

@@ -179,7 +179,7 @@ TEST(TemporalVerifier, ThreadCountDoesNotChangeTheResult) {
   const TemporalResult a = verify_at(sc, plan, one), b = verify_at(sc, plan, two);
   EXPECT_EQ(a.late_area.lo_rational(), b.late_area.lo_rational());
   EXPECT_EQ(a.late_area.hi_rational(), b.late_area.hi_rational());
-  EXPECT_EQ(a.chunk_evaluations, b.chunk_evaluations);
+  EXPECT_EQ(a.cell_evaluations, b.cell_evaluations);
 }
 
 TEST(TemporalVerifier, FailureWitnessIsOnTheDeadlineAndUnmappedThen) {
