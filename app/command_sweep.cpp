@@ -139,7 +139,6 @@ int run_sweep(const std::vector<std::string>& args, std::ostream& out) {
   const auto shard = cl.option("shard") ? parse_shard(*cl.option("shard")) : std::pair<std::size_t, std::size_t>{0, 1};
   TemporalOptions options;
   options.tolerance_percent = Rational(1, 100);
-  options.threads = jobs > 1 ? 1 : 0;  // the jobs already use the cores
   if (const auto tol = cl.option("tol")) {
     options.tolerance_percent = parse_rational_text(*tol, "--tol");
     if (options.tolerance_percent <= 0) throw InputError("--tol", "must be > 0");

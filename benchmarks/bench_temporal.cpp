@@ -11,8 +11,7 @@
 
 namespace {
 
-void BM_Temporal(benchmark::State& state, const char* name, const char* planner, int v_uav, bool status_only,
-                 std::size_t threads = 0) {
+void BM_Temporal(benchmark::State& state, const char* name, const char* planner, int v_uav, bool status_only) {
   clm::Scenario scenario = clm::read_scenario_file(std::string(CLM_DATA_DIR) + "/" + name + ".json", {});
   scenario.planner = planner;
   scenario.v_uav = v_uav;
@@ -21,7 +20,6 @@ void BM_Temporal(benchmark::State& state, const char* name, const char* planner,
   const clm::SpatialResult spatial = clm::verify_spatial(corridor, plan, scenario.f);
   clm::TemporalOptions options;
   options.status_only = status_only;
-  options.threads = threads;
   clm::TemporalResult result;
   for (auto _ : state) {
     result = clm::verify_temporal(corridor, plan, scenario, spatial, options);
@@ -32,7 +30,6 @@ void BM_Temporal(benchmark::State& state, const char* name, const char* planner,
   state.counters["peak_MiB"] = clm::bench::peak_memory_mib();
 }
 BENCHMARK_CAPTURE(BM_Temporal, r200_certified_25, "r200", "clm-certified", 25, false)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK_CAPTURE(BM_Temporal, r200_certified_25_one_thread, "r200", "clm-certified", 25, false, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Temporal, r200_certified_25_status, "r200", "clm-certified", 25, true)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Temporal, r200_certified_40, "r200", "clm-certified", 40, false)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_CAPTURE(BM_Temporal, random_certified_40, "random", "clm-certified", 40, false)->Unit(benchmark::kMillisecond)->UseRealTime();

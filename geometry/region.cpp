@@ -187,7 +187,10 @@ Region& Region::operator=(const Region& other) {
 Region& Region::operator=(Region&& other) noexcept = default;
 Region::~Region() = default;
 
-Region Region::from_loop(const Loop& loop) {
+namespace {
+
+/// The loop's edges as x-monotone curves (throws when it is not closed).
+Polygon polygon_of(const Loop& loop) {
   if (loop.edges.empty() || loop.edges.back().to != loop.start) throw std::invalid_argument("Region: loop is not closed");
   Polygon polygon;
   Point2 from = loop.start;
@@ -195,6 +198,13 @@ Region Region::from_loop(const Loop& loop) {
     append_x_monotone(edge_curve(from, edge), polygon);
     from = edge.to;
   }
+  return polygon;
+}
+
+}  // namespace
+
+Region Region::from_loop(const Loop& loop) {
+  const Polygon polygon = polygon_of(loop);
   // CGAL accepts clockwise or self-crossing input silently (pitfalls 4, 5).
   if (!CGAL::is_valid_polygon(polygon, traits())) throw std::invalid_argument("Region: loop is not a simple polygon");
   CertifiedArea area;
@@ -206,15 +216,8 @@ Region Region::from_loop(const Loop& loop) {
 }
 
 Region Region::from_trusted_loop(const Loop& loop) {
-  if (loop.edges.empty() || loop.edges.back().to != loop.start) throw std::invalid_argument("Region: loop is not closed");
-  Polygon polygon;
-  Point2 from = loop.start;
-  for (const auto& edge : loop.edges) {
-    append_x_monotone(edge_curve(from, edge), polygon);
-    from = edge.to;
-  }
   auto impl = std::make_unique<Impl>();
-  impl->set.insert(polygon);
+  impl->set.insert(polygon_of(loop));
   return Region(std::move(impl));
 }
 

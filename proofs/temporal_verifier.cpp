@@ -6,12 +6,8 @@
 #include "proofs/mapped_at_time.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
-#include <mutex>
 #include <numeric>
-#include <thread>
 #include <memory>
 
 namespace clm {
@@ -184,41 +180,13 @@ Cell split(const Path& path, Cell& c) {
 /// Cells refined per round.
 constexpr std::size_t kBatch = 16;
 
-/// Evaluates cells[i] for every i in `which` on up to `threads` threads
-/// (0: one per core). CGAL's lazy exact kernel is thread-safe for shared
-/// read-only objects (CGAL 5.5, CGAL_HAS_THREADS); each cell writes only
-/// its own Cell.
-void evaluate_in_parallel(const CellEvaluator& evaluator, std::vector<Cell>& cells, std::vector<std::size_t> which,
-                          std::size_t threads) {
-  if (threads == 0) threads = std::max(1U, std::thread::hardware_concurrency());
-  threads = std::min(threads, which.size());
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  const auto work = [&] {
-    for (std::size_t k; (k = next++) < which.size();) {
-      try {
-        evaluator.evaluate(cells[which[k]]);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(error_mutex);
-        if (!error) error = std::current_exception();
-      }
-    }
-  };
-  if (threads <= 1) {
-    work();
-  } else {
-    std::vector<std::thread> pool;
-    for (std::size_t t = 0; t < threads; ++t) pool.emplace_back(work);
-    for (auto& t : pool) t.join();
-  }
-  if (error) std::rethrow_exception(error);
-}
-
-void evaluate_in_parallel(const CellEvaluator& evaluator, std::vector<Cell>& cells, std::size_t from, std::size_t threads) {
-  std::vector<std::size_t> which(cells.size() - from);
-  std::iota(which.begin(), which.end(), from);
-  evaluate_in_parallel(evaluator, cells, std::move(which), threads);
+/// Evaluates cells[i] for every i in `which`. One thread: evaluating cells
+/// concurrently (each writing only its own Cell, sharing the swaths and
+/// the parent's region read-only) crashed inside CGAL's overlay sweep
+/// (`clm min-speed data/r200.json --planner clm`, 3 of 3 runs), so the
+/// shared regions are not safe to read from two threads.
+void evaluate_all(const CellEvaluator& evaluator, std::vector<Cell>& cells, const std::vector<std::size_t>& which) {
+  for (const std::size_t i : which) evaluator.evaluate(cells[i]);
 }
 
 Interval sum_of(const std::vector<Cell>& cells, bool upper) {
@@ -245,14 +213,14 @@ TemporalResult verify_temporal(const Corridor& corridor, const Plan& plan, const
   }
   const CellEvaluator evaluator(corridor, scenario, *mapped);
   std::vector<Cell> cells = initial_cells(corridor.path(), corridor.w(), scenario.f);
-  evaluate_in_parallel(evaluator, cells, 0, options.threads);
+  for (auto& c : cells) evaluator.evaluate(c);
   out.cell_evaluations = cells.size();
 
   const Interval corridor_area = corridor.region().area().value();
   const double tol_area = options.tolerance_percent.convert_to<double>() / 100 * corridor_area.approx();
   // Refine where the late area is least known, a fixed batch of the widest
-  // cells at a time (the same cells whatever the thread count), until every
-  // cell is decided and the coverage enclosure is narrow enough.
+  // cells at a time, until every cell is decided and the coverage enclosure
+  // is narrow enough.
   while (out.cell_evaluations + 2 <= options.max_cell_evaluations) {
     const bool any_failed = std::any_of(cells.begin(), cells.end(), [](const Cell& c) { return c.late_witness.has_value(); });
     const double width = sum_of(cells, true).approx() - sum_of(cells, false).approx();
@@ -270,7 +238,7 @@ TemporalResult verify_temporal(const Corridor& corridor, const Plan& plan, const
     for (const std::size_t i : targets) cells.push_back(split(corridor.path(), cells[i]));
     targets.resize(targets.size() * 2);
     std::iota(targets.begin() + static_cast<long>(targets.size() / 2), targets.end(), first_new);
-    evaluate_in_parallel(evaluator, cells, targets, options.threads);
+    evaluate_all(evaluator, cells, targets);
     out.cell_evaluations += targets.size();
   }
 

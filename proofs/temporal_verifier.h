@@ -21,9 +21,6 @@ struct TemporalOptions {
   /// Stop as soon as the status is certain, without narrowing the coverage
   /// enclosure (for speed searches).
   bool status_only = false;
-  /// Threads that evaluate cells (0: one per core). The result does not
-  /// depend on it.
-  std::size_t threads = 0;
 };
 
 /// A point of the corridor on the deadline at `time` and not mapped then.

@@ -169,19 +169,6 @@ TEST(TemporalVerifier, BruteForceOnACurvedPathAgreesWithTheLateArea) {
   EXPECT_LE(p - 4 * sigma, r.late_area.hi_rational().convert_to<double>() / corridor_area) << "seed " << seed;
 }
 
-TEST(TemporalVerifier, ThreadCountDoesNotChangeTheResult) {
-  const Scenario sc = straight_scenario(400, 100, 20, 6);
-  const Plan plan = ClmPlanner().plan(sc);
-  TemporalOptions one, two;
-  one.threads = 1;
-  two.threads = 2;
-  one.tolerance_percent = two.tolerance_percent = Rational(1, 100);
-  const TemporalResult a = verify_at(sc, plan, one), b = verify_at(sc, plan, two);
-  EXPECT_EQ(a.late_area.lo_rational(), b.late_area.lo_rational());
-  EXPECT_EQ(a.late_area.hi_rational(), b.late_area.hi_rational());
-  EXPECT_EQ(a.cell_evaluations, b.cell_evaluations);
-}
-
 TEST(TemporalVerifier, FailureWitnessIsOnTheDeadlineAndUnmappedThen) {
   const Scenario sc = straight_scenario(400, 100, 20, 12);
   const Plan plan = ClmPlanner().plan(sc);
