@@ -86,6 +86,12 @@ TEST(VerifyCommand, BadInputExitsTwo) {
   const auto s = test::run_clm({"verify", std::string(CLM_DATA_DIR) + "/r400.json", "--v-uav", "0"});
   EXPECT_EQ(s.status, 2);
   EXPECT_NE(s.err.find("--v-uav"), std::string::npos) << s.err;
+  for (const char* cells : {"0", "-5", "many"}) {
+    const auto c = test::run_clm({"verify", std::string(CLM_DATA_DIR) + "/r400.json", "--max-cells", cells});
+    EXPECT_EQ(c.status, 2) << cells;
+    EXPECT_NE(c.err.find("--max-cells"), std::string::npos) << c.err;
+    EXPECT_TRUE(c.out.empty()) << cells;
+  }
 }
 
 }  // namespace
