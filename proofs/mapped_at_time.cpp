@@ -99,17 +99,14 @@ std::optional<Region> MappedAtTime::flown_by(const MovingLeg& m, const Rational&
   return partial(m, v_ * (t - (below ? m.start.hi_rational() : m.start.lo_rational())), below);
 }
 
-Region MappedAtTime::collect(const Rational& t, const Box& box, bool below) const {
+Region MappedAtTime::at_most(const Rational& t, const Box& box) const {
   std::vector<Region> parts = {start_square_};
   for (const auto& m : legs_) {
     if (!m.box.overlaps(box)) continue;
-    if (auto swath = flown_by(m, t, below)) parts.push_back(std::move(*swath));
+    if (auto swath = flown_by(m, t, true)) parts.push_back(std::move(*swath));
   }
   return Region::join_all(parts);
 }
-
-Region MappedAtTime::at_most(const Rational& t, const Box& box) const { return collect(t, box, true); }
-Region MappedAtTime::at_least(const Rational& t, const Box& box) const { return collect(t, box, false); }
 
 Region MappedAtTime::eventually(const Box& box) const {
   std::vector<Region> parts = {start_square_};

@@ -1,9 +1,10 @@
 #pragma once
 /// \file M(t), the union of footprints over [0, t] (SPEC 5), bracketed by
-/// exact regions: at_most(t) is inside M(t) and at_least(t) contains it, near
-/// a box. The UAV's position at a time is transcendental (arc legs, hovers
-/// released at deadline times), so each bracket stops the current leg at a
-/// rational point just behind or just ahead of the UAV (SPEC 5).
+/// exact regions: at_most(t) lies inside M(t) near a box, and flown_by
+/// brackets one leg's part from inside or outside. The UAV's position at a
+/// time is transcendental (arc legs, hovers released at deadline times), so
+/// each bracket stops the current leg at a rational point just behind or
+/// just ahead of the UAV (SPEC 5).
 
 #include "geometry/corridor.h"
 #include "planner/plan.h"
@@ -23,8 +24,6 @@ class MappedAtTime {
 
   /// A region inside M(t), exact on the legs near `box` (others omitted).
   Region at_most(const Rational& t, const Box& box) const;
-  /// A region containing M(t) within `box`.
-  Region at_least(const Rational& t, const Box& box) const;
   /// M at the end of the plan, within `box`.
   Region eventually(const Box& box) const;
 
@@ -50,7 +49,6 @@ class MappedAtTime {
   /// The swath of leg i flown for a distance q (clipped), stopping at a
   /// rational point behind (below) or ahead of the true one.
   std::optional<Region> partial(const MovingLeg& leg, const Rational& q, bool below) const;
-  Region collect(const Rational& t, const Box& box, bool below) const;
 
   Rational f_;
   Rational v_;
