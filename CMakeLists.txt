@@ -73,6 +73,7 @@ add_library(clm_proofs
   proofs/worst_case.cpp
   proofs/spatial_verifier.cpp
   proofs/mapped_at_time.cpp
+  proofs/internal/worker_process.cpp
   proofs/internal/local_jet.cpp
   proofs/internal/timely_bounds.cpp
   proofs/temporal_verifier.cpp
@@ -128,6 +129,7 @@ if(CLM_BUILD_TESTS)
     tests/proofs/spatial_verifier_test.cpp
     tests/proofs/temporal_verifier_test.cpp
     tests/proofs/internal/local_jet_test.cpp
+    tests/proofs/internal/worker_process_test.cpp
     tests/app/bad_input_test.cpp
     tests/app/plan_file_test.cpp
     tests/app/verify_command_test.cpp

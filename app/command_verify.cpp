@@ -92,13 +92,15 @@ void print_verify_text(const Scenario& scenario, const AreaLemmaResult& lemma, c
 }  // namespace
 
 int run_verify(const std::vector<std::string>& args, std::ostream& out) {
-  CommandLine cl("clm verify SCENARIO [--plan plan.json] [--spatial-only] [--tol PP] [--max-cells N] [--json]", args);
+  CommandLine cl("clm verify SCENARIO [--plan plan.json] [--spatial-only] [--tol PP] [--max-cells N] [--jobs N] [--json]", args);
   add_scenario_inputs(cl, "verify this plan file instead of the scenario's planner's plan");
   cl.add_flag("spatial-only", "skip the temporal part");
   cl.add_option("tol", "largest width of the coverage-percent enclosure, percentage points (default 0.001)");
   cl.add_option("max-cells", "most corridor cells the temporal part evaluates before it reports what it has (default 100000)");
+  cl.add_option("jobs", "worker processes that narrow the coverage enclosure (default 1)");
   cl.parse(1);
   TemporalOptions options;
+  if (const auto jobs = cl.option("jobs")) options.workers = parse_whole_number(*jobs, "--jobs", 1, 64);
   if (const auto cells = cl.option("max-cells")) options.max_cell_evaluations = parse_whole_number(*cells, "--max-cells", 1, 100000000);
   if (const auto tol = cl.option("tol")) {
     options.tolerance_percent = parse_rational_text(*tol, "--tol");

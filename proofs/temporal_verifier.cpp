@@ -2,13 +2,16 @@
 
 #include "geometry/half_plane.h"
 #include "geometry/swath.h"
+#include "proofs/internal/worker_process.h"
 #include "proofs/internal/timely_bounds.h"
 #include "proofs/mapped_at_time.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <functional>
 #include <memory>
+#include <sstream>
 
 namespace clm {
 
@@ -179,19 +182,197 @@ Cell split(const Path& path, Cell& c) {
 
 /// Cells refined per round.
 constexpr std::size_t kBatch = 16;
-
-/// Evaluates cells[i] for every i in `which`. One thread: evaluating cells
-/// concurrently (each writing only its own Cell, sharing the swaths and
-/// the parent's region read-only) crashed inside CGAL's overlay sweep
-/// (`clm min-speed data/r200.json --planner clm`, 3 of 3 runs), so the
-/// shared regions are not safe to read from two threads.
-void evaluate_all(const CellEvaluator& evaluator, std::vector<Cell>& cells, const std::vector<std::size_t>& which) {
-  for (const std::size_t i : which) evaluator.evaluate(cells[i]);
-}
+/// Undecided cells per worker before they are dealt out.
+constexpr std::size_t kCellsPerWorker = 32;
 
 Interval sum_of(const std::vector<Cell>& cells, bool upper) {
   Interval total;
   for (const auto& c : cells) total += upper ? c.late_hi : c.late_lo;
+  return total;
+}
+
+/// How far apart the possibly and the certainly late areas are.
+double total_width(const std::vector<Cell>& cells) { return sum_of(cells, true).approx() - sum_of(cells, false).approx(); }
+
+/// What a set of cells shows.
+struct Refinement {
+  Interval late_lo;  ///< area certainly late
+  Interval late_hi;  ///< area possibly late
+  std::size_t evaluations = 0;
+  bool possibly_late = false;
+  bool certainly_late = false;
+  /// The earliest-expiring witness of a certainly late cell.
+  std::optional<FailureWitness> first_late;
+};
+
+/// Earlier of a failure found so far and a new witness: replaced only when
+/// the new one certainly expires first.
+using ExpiryOf = std::function<std::optional<Interval>(const Point2&)>;
+void keep_earliest(std::optional<FailureWitness>& best, const Point2& witness, const ExpiryOf& expiry_of) {
+  const auto t = expiry_of(witness);
+  if (t && (!best || t->is_certainly_less_than(best->time))) best = FailureWitness{*t, witness};
+}
+
+Refinement summary_of(const std::vector<Cell>& cells, std::size_t evaluations, const ExpiryOf& expiry_of) {
+  Refinement out;
+  out.evaluations = evaluations;
+  out.late_lo = sum_of(cells, false);
+  out.late_hi = sum_of(cells, true);
+  out.possibly_late = std::any_of(cells.begin(), cells.end(), [](const Cell& c) { return c.late_hi.hi_rational() > 0; });
+  out.certainly_late = std::any_of(cells.begin(), cells.end(), [](const Cell& c) { return c.late_witness.has_value(); });
+  for (const auto& c : cells) {
+    if (c.late_witness) keep_earliest(out.first_late, *c.late_witness, expiry_of);
+  }
+  return out;
+}
+
+/// When a refinement stops: every cell decided, or no cell wider than
+/// `max_width`, or a failure certain (found, or already `failure_known`) and
+/// the late area known within `tol_area` (at once, when only the status is
+/// wanted), or `budget` evaluations spent.
+struct Goal {
+  double tol_area = 0;
+  std::size_t budget = 0;
+  bool status_only = false;
+  bool failure_known = false;
+  double max_width = 0;
+};
+
+/// Refines evaluated cells where the late area is least known, a fixed
+/// batch of the widest at a time, until the goal is met. Returns the
+/// evaluations made.
+std::size_t refine(const CellEvaluator& evaluator, const Path& path, std::vector<Cell>& cells, const Goal& goal) {
+  std::size_t evaluations = 0;
+  while (evaluations + 2 <= goal.budget) {
+    const bool any_failed = goal.failure_known ||
+                            std::any_of(cells.begin(), cells.end(), [](const Cell& c) { return c.late_witness.has_value(); });
+    const double width = total_width(cells);
+    if (any_failed && (width <= goal.tol_area || goal.status_only)) break;  // failure certain, late area narrow enough
+    const std::size_t batch = std::min(kBatch, (goal.budget - evaluations) / 2);
+    std::vector<std::size_t> order(cells.size());
+    std::iota(order.begin(), order.end(), 0);
+    const std::size_t picked = std::min(batch, order.size());
+    std::partial_sort(order.begin(), order.begin() + static_cast<long>(picked), order.end(),
+                      [&](std::size_t a, std::size_t b) { return cells[a].width() > cells[b].width(); });
+    std::vector<std::size_t> targets;
+    for (std::size_t k = 0; k < picked && cells[order[k]].width() > goal.max_width; ++k) targets.push_back(order[k]);
+    if (targets.empty()) break;  // every cell decided, or narrow enough
+    const std::size_t first_new = cells.size();
+    for (const std::size_t i : targets) cells.push_back(split(path, cells[i]));
+    targets.resize(targets.size() * 2);
+    std::iota(targets.begin() + static_cast<long>(targets.size() / 2), targets.end(), first_new);
+    for (const std::size_t i : targets) evaluator.evaluate(cells[i]);
+    evaluations += targets.size();
+  }
+  return evaluations;
+}
+
+/// A summary as text, to come back from a worker process: enclosure bounds
+/// and the witness as exact rationals, the witness's time recomputed by the
+/// parent.
+std::string to_text(const Refinement& r) {
+  std::ostringstream out;
+  out << r.late_lo.lo_rational().str() << ' ' << r.late_lo.hi_rational().str() << ' ' << r.late_hi.lo_rational().str() << ' '
+      << r.late_hi.hi_rational().str() << ' ' << r.evaluations << ' ' << r.possibly_late << ' ' << r.certainly_late;
+  if (r.first_late) out << ' ' << r.first_late->witness.x.str() << ' ' << r.first_late->witness.y.str();
+  return out.str();
+}
+
+std::optional<Refinement> refinement_from_text(const std::string& text, const ExpiryOf& expiry_of) {
+  std::istringstream in(text);
+  std::string a, b, c, d, x, y;
+  Refinement r;
+  if (!(in >> a >> b >> c >> d >> r.evaluations >> r.possibly_late >> r.certainly_late)) return std::nullopt;
+  r.late_lo = Interval(Rational(a), Rational(b));
+  r.late_hi = Interval(Rational(c), Rational(d));
+  if (in >> x >> y) keep_earliest(r.first_late, {Rational(x), Rational(y)}, expiry_of);
+  return r;
+}
+
+
+/// A worker's side of the narrowing: its cells and its share of the budget.
+/// "narrow W" splits its cells down to width W and replies "width
+/// evaluations"; "summary" replies with the summary as text.
+class NarrowingWorker {
+ public:
+  NarrowingWorker(const CellEvaluator& evaluator, const Path& path, const ExpiryOf& expiry_of, std::vector<Cell> cells,
+                  std::size_t share)
+      : evaluator_(evaluator), path_(path), expiry_of_(expiry_of), cells_(std::move(cells)), share_(share) {}
+
+  std::string operator()(const std::string& request) {
+    std::istringstream in(request);
+    std::string verb;
+    double max_width = 0;
+    if (!(in >> verb >> max_width) || verb != "narrow") return to_text(summary_of(cells_, spent_, expiry_of_));
+    spent_ += refine(evaluator_, path_, cells_, Goal{0, share_ - std::min(share_, spent_), false, true, max_width});
+    std::ostringstream reply;
+    reply.precision(17);
+    reply << total_width(cells_) << ' ' << spent_;
+    return reply.str();
+  }
+
+ private:
+  const CellEvaluator& evaluator_;
+  const Path& path_;
+  const ExpiryOf& expiry_of_;
+  std::vector<Cell> cells_;
+  std::size_t share_;
+  std::size_t spent_ = 0;
+};
+
+/// Narrows the late area of cells already known to fail in `workers`
+/// processes. Each starts with the cells dealt to it (widest first, in
+/// turn; inherited through the fork, eventually-mapped parts and all) and a
+/// share of the budget, and splits its cells down to a width threshold that
+/// it divides by sqrt 2 each time it reaches it, until the widths of all
+/// add up to at most `tol_area`: the cells a single widest-first refinement
+/// would split, give or take the last step. No worker waits for another (the
+/// faster may go a little deeper than needed). Nothing if a worker died.
+std::optional<Refinement> narrow_in_workers(const CellEvaluator& evaluator, const Path& path, const std::vector<Cell>& cells,
+                                            std::size_t workers, double tol_area, std::size_t budget,
+                                            const ExpiryOf& expiry_of) {
+  std::vector<std::size_t> order(cells.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cells[a].width() > cells[b].width(); });
+  const std::size_t share = budget / workers;
+  std::vector<std::unique_ptr<WorkerProcess>> pool;
+  for (std::size_t k = 0; k < workers; ++k) {
+    std::vector<Cell> mine;
+    for (std::size_t i = k; i < order.size(); i += workers) mine.push_back(cells[order[i]]);
+    pool.push_back(std::make_unique<WorkerProcess>(NarrowingWorker(evaluator, path, expiry_of, std::move(mine), share)));
+  }
+  std::vector<double> threshold(workers, cells[order.front()].width());
+  std::vector<double> width(workers, total_width(cells));
+  std::vector<WorkerProcess*> waiting(workers, nullptr);  // asked, not yet answered
+  const auto ask = [&](std::size_t k) {
+    threshold[k] /= std::sqrt(2.0);
+    waiting[k] = pool[k]->send("narrow " + std::to_string(threshold[k])) ? pool[k].get() : nullptr;
+  };
+  for (std::size_t k = 0; k < workers; ++k) ask(k);
+  bool narrow_enough = false;
+  while (const auto k = WorkerProcess::wait_for_any(waiting)) {
+    waiting[*k] = nullptr;
+    const auto reply = pool[*k]->receive();
+    if (!reply) return std::nullopt;
+    std::size_t spent = 0;
+    std::istringstream(*reply) >> width[*k] >> spent;
+    narrow_enough = narrow_enough || std::accumulate(width.begin(), width.end(), 0.0) <= tol_area;
+    const bool worker_done = width[*k] == 0 || spent + 2 > share || !(threshold[*k] > 0);
+    if (!narrow_enough && !worker_done) ask(*k);
+  }
+  Refinement total;
+  for (auto& w : pool) w->send("summary");
+  for (auto& w : pool) {
+    const auto reply = w->receive();
+    const auto r = reply ? refinement_from_text(*reply, expiry_of) : std::nullopt;
+    if (!r) return std::nullopt;
+    total.late_lo += r->late_lo;
+    total.late_hi += r->late_hi;
+    total.evaluations += r->evaluations;
+    total.possibly_late = total.possibly_late || r->possibly_late;
+    total.certainly_late = total.certainly_late || r->certainly_late;
+    if (r->first_late) keep_earliest(total.first_late, r->first_late->witness, expiry_of);
+  }
   return total;
 }
 
@@ -212,64 +393,56 @@ TemporalResult verify_temporal(const Corridor& corridor, const Plan& plan, const
     return out;
   }
   const CellEvaluator evaluator(corridor, scenario, *mapped);
-  std::vector<Cell> cells = initial_cells(corridor.path(), corridor.w(), scenario.f);
-  for (auto& c : cells) evaluator.evaluate(c);
-  out.cell_evaluations = cells.size();
-
-  const Interval corridor_area = corridor.region().area().value();
-  const double tol_area = options.tolerance_percent.convert_to<double>() / 100 * corridor_area.approx();
-  // Refine where the late area is least known, a fixed batch of the widest
-  // cells at a time, until every cell is decided and the coverage enclosure
-  // is narrow enough.
-  while (out.cell_evaluations + 2 <= options.max_cell_evaluations) {
-    const bool any_failed = std::any_of(cells.begin(), cells.end(), [](const Cell& c) { return c.late_witness.has_value(); });
-    const double width = sum_of(cells, true).approx() - sum_of(cells, false).approx();
-    if (any_failed && (width <= tol_area || options.status_only)) break;  // failure certain, percent narrow enough
-    const std::size_t batch = std::min(kBatch, (options.max_cell_evaluations - out.cell_evaluations) / 2);
-    std::vector<std::size_t> order(cells.size());
-    std::iota(order.begin(), order.end(), 0);
-    const std::size_t picked = std::min(batch, order.size());
-    std::partial_sort(order.begin(), order.begin() + static_cast<long>(picked), order.end(),
-                      [&](std::size_t a, std::size_t b) { return cells[a].width() > cells[b].width(); });
-    std::vector<std::size_t> targets;
-    for (std::size_t k = 0; k < picked && cells[order[k]].width() > 0; ++k) targets.push_back(order[k]);
-    if (targets.empty()) break;  // every cell decided exactly
-    const std::size_t first_new = cells.size();
-    for (const std::size_t i : targets) cells.push_back(split(corridor.path(), cells[i]));
-    targets.resize(targets.size() * 2);
-    std::iota(targets.begin() + static_cast<long>(targets.size() / 2), targets.end(), first_new);
-    evaluate_all(evaluator, cells, targets);
-    out.cell_evaluations += targets.size();
-  }
-
-  out.never_area = spatial.gap_area;
-  out.late_area = hull(sum_of(cells, false), sum_of(cells, true));
-  const Interval failed = out.never_area + out.late_area;
-  out.coverage_percent = Interval(Rational(100)) * (Interval(Rational(1)) - failed / corridor_area);
-
-  const bool any_possibly_late = std::any_of(cells.begin(), cells.end(), [](const Cell& c) { return c.late_hi.hi_rational() > 0; });
-  const auto first_late = std::find_if(cells.begin(), cells.end(), [](const Cell& c) { return c.late_witness.has_value(); });
-  out.timely = first_late != cells.end() ? Certainty::no : (any_possibly_late ? Certainty::undecided : Certainty::yes);
-
-  // The earliest failure among the first late cell and the gaps.
-  const auto expiry_of = [&](const Point2& x) -> std::optional<Interval> {
+  const ExpiryOf expiry_of = [&](const Point2& x) -> std::optional<Interval> {
     const auto s = first_arc_length(corridor, {Interval(x.x), Interval(x.y), x});
     if (!s) return std::nullopt;
     return evaluator.expiry(*s);
   };
-  for (const auto& c : cells) {
-    if (!c.late_witness) continue;
-    const auto t = expiry_of(*c.late_witness);
-    if (t && (!out.first_failure || t->is_certainly_less_than(out.first_failure->time))) {
-      out.first_failure = FailureWitness{*t, *c.late_witness};
+  const Interval corridor_area = corridor.region().area().value();
+  const double tol_area = options.tolerance_percent.convert_to<double>() / 100 * corridor_area.approx();
+  std::vector<Cell> cells = initial_cells(corridor.path(), corridor.w(), scenario.f);
+  for (auto& c : cells) evaluator.evaluate(c);
+  std::size_t evaluations = cells.size();
+  // With workers, first decide the status here (cheap when a failure turns
+  // up early; the whole job when none does), then narrow the enclosure in
+  // parallel knowing that the corridor fails, so that no worker refines its
+  // cells to the end for want of a failure of its own.
+  const bool parallel = options.workers > 1 && !options.status_only;
+  const std::size_t budget = options.max_cell_evaluations;
+  const auto left = [&] { return budget > evaluations ? budget - evaluations : 0; };
+  evaluations += refine(evaluator, corridor.path(), cells, Goal{tol_area, left(), options.status_only || parallel, false, 0});
+  Refinement r = summary_of(cells, evaluations, expiry_of);
+  if (parallel && r.certainly_late && left() > 0 && total_width(cells) > tol_area) {
+    // Enough undecided cells that dealing them out shares the work evenly.
+    while (left() > 0 && static_cast<std::size_t>(std::count_if(cells.begin(), cells.end(), [](const Cell& c) {
+             return c.width() > 0;
+           })) < kCellsPerWorker * options.workers) {
+      const std::size_t n = refine(evaluator, corridor.path(), cells, Goal{tol_area, std::min(left(), 2 * kBatch), false, true, 0});
+      if (n == 0) break;
+      evaluations += n;
     }
-  }
-  for (const auto& gap : spatial.gaps) {
-    const auto t = expiry_of(gap.witness);
-    if (t && (!out.first_failure || t->is_certainly_less_than(out.first_failure->time))) {
-      out.first_failure = FailureWitness{*t, gap.witness};
+    auto narrowed = narrow_in_workers(evaluator, corridor.path(), cells, options.workers, tol_area, left(), expiry_of);
+    if (!narrowed) {
+      // A worker died: do its work here after all.
+      evaluations += refine(evaluator, corridor.path(), cells, Goal{tol_area, left(), false, true, 0});
+      narrowed = summary_of(cells, evaluations, expiry_of);
+    } else {
+      narrowed->evaluations += evaluations;
     }
+    if (r.first_late) keep_earliest(narrowed->first_late, r.first_late->witness, expiry_of);
+    r = std::move(*narrowed);
   }
+  out.cell_evaluations = r.evaluations;
+
+  out.never_area = spatial.gap_area;
+  out.late_area = hull(r.late_lo, r.late_hi);
+  const Interval failed = out.never_area + out.late_area;
+  out.coverage_percent = Interval(Rational(100)) * (Interval(Rational(1)) - failed / corridor_area);
+  out.timely = r.certainly_late ? Certainty::no : (r.possibly_late ? Certainty::undecided : Certainty::yes);
+
+  // The earliest failure among the late cells and the gaps.
+  out.first_failure = r.first_late;
+  for (const auto& gap : spatial.gaps) keep_earliest(out.first_failure, gap.witness, expiry_of);
 
   if (spatial.gap_free == Certainty::no || out.timely == Certainty::no) {
     out.status = TemporalStatus::failed;

@@ -21,6 +21,10 @@ struct TemporalOptions {
   /// Stop as soon as the status is certain, without narrowing the coverage
   /// enclosure (for speed searches).
   bool status_only = false;
+  /// Worker processes that narrow the enclosure once a failure is certain
+  /// (1: all in this process). The result depends on it (how the cells are
+  /// shared out), never its soundness.
+  std::size_t workers = 1;
 };
 
 /// A point of the corridor on the deadline at `time` and not mapped then.

@@ -92,6 +92,12 @@ TEST(VerifyCommand, BadInputExitsTwo) {
     EXPECT_NE(c.err.find("--max-cells"), std::string::npos) << c.err;
     EXPECT_TRUE(c.out.empty()) << cells;
   }
+  for (const char* jobs : {"0", "65", "two"}) {
+    const auto c = test::run_clm({"verify", std::string(CLM_DATA_DIR) + "/r400.json", "--jobs", jobs});
+    EXPECT_EQ(c.status, 2) << jobs;
+    EXPECT_NE(c.err.find("--jobs"), std::string::npos) << c.err;
+    EXPECT_TRUE(c.out.empty()) << jobs;
+  }
 }
 
 }  // namespace

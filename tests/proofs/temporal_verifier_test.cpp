@@ -71,10 +71,6 @@ TEST(TemporalVerifier, StraightLeastSpeedMatchesTheClosedForm) {
 TEST(TemporalVerifier, BruteForceSamplesAgreeWithTheLateArea) {
   const Scenario sc = straight_scenario(400, 100, 20, 12);  // 20 < 70/3: late points
   const Plan plan = ClmPlanner().plan(sc);
-  TemporalOptions options;
-  options.tolerance_percent = Rational(1, 10);
-  const TemporalResult r = verify_at(sc, plan, options);
-  ASSERT_EQ(r.status, TemporalStatus::failed);
   const std::uint64_t seed = 7;
   std::mt19937_64 rng(seed);
   std::uniform_int_distribution<int> along(0, 1200 * 64), across(-200 * 64, 200 * 64);
@@ -91,8 +87,35 @@ TEST(TemporalVerifier, BruteForceSamplesAgreeWithTheLateArea) {
   const double sigma = std::sqrt(std::max(p * (1 - p), 1e-4) / samples);
   const double area = 1200.0 * 400.0;
   EXPECT_GT(late, 0);
-  EXPECT_GE(p + 4 * sigma, r.late_area.lo_rational().convert_to<double>() / area) << "seed " << seed;
-  EXPECT_LE(p - 4 * sigma, r.late_area.hi_rational().convert_to<double>() / area) << "seed " << seed;
+  // In this process and narrowed by worker processes alike.
+  for (const std::size_t workers : {1, 2}) {
+    TemporalOptions options;
+    options.tolerance_percent = Rational(1, 10);
+    options.workers = workers;
+    const TemporalResult r = verify_at(sc, plan, options);
+    ASSERT_EQ(r.status, TemporalStatus::failed) << workers << " workers";
+    EXPECT_LE(r.coverage_percent.width(), 0.1) << workers << " workers";
+    EXPECT_GE(p + 4 * sigma, r.late_area.lo_rational().convert_to<double>() / area) << "seed " << seed << ", " << workers << " workers";
+    EXPECT_LE(p - 4 * sigma, r.late_area.hi_rational().convert_to<double>() / area) << "seed " << seed << ", " << workers << " workers";
+  }
+}
+
+TEST(TemporalVerifier, WorkersAndOneProcessGiveEnclosuresOfTheSameValue) {
+  // Both are certified, so they must overlap; both must be as narrow as asked.
+  const Scenario sc = test::load_scenario(std::string(CLM_DATA_DIR) + "/r400.json");
+  const Plan plan = ClmPlanner().plan(sc);
+  TemporalOptions one, three;
+  one.tolerance_percent = three.tolerance_percent = Rational(1, 50);
+  three.workers = 3;
+  const TemporalResult a = verify_at(sc, plan, one), b = verify_at(sc, plan, three);
+  ASSERT_EQ(a.status, TemporalStatus::failed);
+  ASSERT_EQ(b.status, TemporalStatus::failed);
+  EXPECT_LE(a.coverage_percent.width(), 0.02);
+  EXPECT_LE(b.coverage_percent.width(), 0.02);
+  EXPECT_LE(a.coverage_percent.lo_rational(), b.coverage_percent.hi_rational());
+  EXPECT_LE(b.coverage_percent.lo_rational(), a.coverage_percent.hi_rational());
+  ASSERT_TRUE(b.first_failure.has_value());
+  EXPECT_TRUE(b.reason.empty()) << b.reason;
 }
 
 /// First time the footprint covers x on an arc leg, by scanning the UAV's
