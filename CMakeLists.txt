@@ -50,10 +50,16 @@ target_include_directories(clm_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CLM
 target_link_libraries(clm_geometry
   PUBLIC ${CLM_MPFI_LIBRARY} ${CLM_MPFR_LIBRARY} PkgConfig::GMP
   PRIVATE CGAL::CGAL clm_warnings)
+# region.cpp is the only translation unit that includes CGAL. clm runs no
+# threads (parallel work goes to processes, proofs/worker_process.h), so CGAL's
+# thread support goes: with it the lazy kernel pays a std::call_once, a futex
+# syscall here, for every exact value (a third of the verifier's time).
+set(CLM_REGION_DEFINITIONS CGAL_HAS_NO_THREADS)
 if(NOT CLM_CGAL_CHECKS)
   # CGAL re-validates arrangements after each operation unless NDEBUG is set.
-  set_source_files_properties(geometry/region.cpp PROPERTIES COMPILE_DEFINITIONS "NDEBUG;CGAL_NDEBUG")
+  list(APPEND CLM_REGION_DEFINITIONS NDEBUG CGAL_NDEBUG)
 endif()
+set_source_files_properties(geometry/region.cpp PROPERTIES COMPILE_DEFINITIONS "${CLM_REGION_DEFINITIONS}")
 
 # --- planner: CLM and its variants, timelines -------------------------------
 add_library(clm_planner
@@ -73,7 +79,7 @@ add_library(clm_proofs
   proofs/worst_case.cpp
   proofs/spatial_verifier.cpp
   proofs/mapped_at_time.cpp
-  proofs/internal/worker_process.cpp
+  proofs/worker_process.cpp
   proofs/internal/local_jet.cpp
   proofs/internal/timely_bounds.cpp
   proofs/temporal_verifier.cpp
@@ -110,8 +116,7 @@ add_executable(clm
   app/command_render.cpp
   app/command_random_path.cpp
 )
-find_package(Threads REQUIRED)
-target_link_libraries(clm PRIVATE clm_io clm_proofs Boost::program_options Threads::Threads clm_warnings)
+target_link_libraries(clm PRIVATE clm_io clm_proofs Boost::program_options clm_warnings)
 
 if(CLM_BUILD_TESTS)
   enable_testing()
@@ -129,7 +134,7 @@ if(CLM_BUILD_TESTS)
     tests/proofs/spatial_verifier_test.cpp
     tests/proofs/temporal_verifier_test.cpp
     tests/proofs/internal/local_jet_test.cpp
-    tests/proofs/internal/worker_process_test.cpp
+    tests/proofs/worker_process_test.cpp
     tests/app/bad_input_test.cpp
     tests/app/plan_file_test.cpp
     tests/app/verify_command_test.cpp

@@ -1,5 +1,5 @@
 /// \file `clm sweep` and `clm sweep-merge`: the paper's Tables I and II over
-/// a grid of UAV speeds, in threads or in shards on many machines.
+/// a grid of UAV speeds, in worker processes or in shards on many machines.
 
 #include "app/command_line.h"
 #include "app/commands.h"
@@ -12,14 +12,14 @@
 #include "geometry/input_error.h"
 #include "planner/planner.h"
 #include "proofs/temporal_verifier.h"
+#include "proofs/worker_process.h"
 
 #include <algorithm>
-#include <atomic>
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <mutex>
-#include <thread>
+#include <memory>
+#include <stdexcept>
 
 namespace clm::app {
 
@@ -81,6 +81,48 @@ void print_progress(std::size_t done, std::size_t total) {
             << (done == total ? "\n" : "") << std::flush;
 }
 
+/// A task's row as one line of JSON, or {"error": why}: what a worker
+/// process replies.
+std::string task_reply(const Task& task, const ScenarioOverrides& overrides, const TemporalOptions& options) {
+  try {
+    return run_task(task, overrides, options).dump();
+  } catch (const std::exception& e) {
+    return nlohmann::json{{"error", e.what()}}.dump();
+  }
+}
+
+/// Every task's row, in `jobs` worker processes, each handed the next task
+/// as soon as it has answered the last (independent verifications: nothing
+/// shared, nothing to lock).
+nlohmann::json run_tasks(const std::vector<Task>& tasks, std::size_t jobs, const ScenarioOverrides& overrides,
+                         const TemporalOptions& options) {
+  std::vector<std::unique_ptr<WorkerProcess>> pool;
+  for (std::size_t k = 0; k < std::min(jobs, tasks.size()); ++k) {
+    pool.push_back(std::make_unique<WorkerProcess>(
+        [&](const std::string& request) { return task_reply(tasks.at(std::stoul(request)), overrides, options); }));
+  }
+  std::vector<WorkerProcess*> waiting(pool.size(), nullptr);
+  std::size_t next = 0;
+  const auto hand_out = [&](std::size_t k) {
+    if (next < tasks.size() && pool[k]->send(std::to_string(next++))) waiting[k] = pool[k].get();
+  };
+  for (std::size_t k = 0; k < pool.size(); ++k) hand_out(k);
+  nlohmann::json rows = nlohmann::json::array();
+  print_progress(0, tasks.size());
+  while (const auto k = WorkerProcess::wait_for_any(waiting)) {
+    waiting[*k] = nullptr;
+    const auto reply = pool[*k]->receive();
+    if (!reply) throw std::runtime_error("a sweep worker process died");
+    nlohmann::json row = nlohmann::json::parse(*reply);
+    if (row.contains("error")) throw std::runtime_error(row["error"].get<std::string>());
+    rows.push_back(std::move(row));
+    print_progress(rows.size(), tasks.size());
+    hand_out(*k);
+  }
+  if (rows.size() != tasks.size()) throw std::runtime_error("a sweep worker process died");
+  return rows;
+}
+
 /// Table II: per scenario, the least grid speed at which the plan is complete.
 nlohmann::json least_speeds(const nlohmann::json& rows) {
   std::map<std::string, std::pair<std::optional<Rational>, std::optional<Rational>>> least;  // complete, timely
@@ -125,7 +167,7 @@ void write_tables(nlohmann::json rows, bool json, const std::optional<std::strin
 int run_sweep(const std::vector<std::string>& args, std::ostream& out) {
   CommandLine cl("clm sweep SCENARIO... --speeds FROM:TO:STEP [--jobs N] [--shard i/n] [--json]", args);
   cl.add_option("speeds", "UAV speeds FROM:TO:STEP in m/s (exact)");
-  cl.add_option("jobs", "worker threads (default 1)");
+  cl.add_option("jobs", "worker processes (default 1)");
   cl.add_option("shard", "run only task k with k mod n = i (merge shards with clm sweep-merge)");
   cl.add_option("tol", "coverage enclosure width, percentage points (default 0.01)");
   cl.add_flag("json", "print JSON (needed for sweep-merge) instead of CSV");
@@ -154,28 +196,7 @@ int run_sweep(const std::vector<std::string>& args, std::ostream& out) {
   for (const auto& t : tasks) {
     if (t.index % shard.second == shard.first) mine.push_back(t);
   }
-  nlohmann::json rows = nlohmann::json::array();
-  std::mutex lock;
-  std::atomic<std::size_t> next{0}, done{0};
-  std::exception_ptr failure;
-  const auto worker = [&] {
-    for (std::size_t i = next++; i < mine.size(); i = next++) {
-      try {
-        nlohmann::json row = run_task(mine[i], overrides, options);
-        const std::lock_guard<std::mutex> guard(lock);
-        rows.push_back(std::move(row));
-        print_progress(++done, mine.size());
-      } catch (...) {
-        const std::lock_guard<std::mutex> guard(lock);
-        if (!failure) failure = std::current_exception();
-      }
-    }
-  };
-  print_progress(0, mine.size());
-  std::vector<std::thread> threads;
-  for (std::size_t k = 0; k < std::min(jobs, std::max<std::size_t>(mine.size(), 1)); ++k) threads.emplace_back(worker);
-  for (auto& t : threads) t.join();
-  if (failure) std::rethrow_exception(failure);
+  const nlohmann::json rows = run_tasks(mine, jobs, overrides, options);
   write_tables(rows, cl.flag("json"), cl.option("plot"), out);
   return 0;
 }

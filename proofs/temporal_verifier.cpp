@@ -2,7 +2,7 @@
 
 #include "geometry/half_plane.h"
 #include "geometry/swath.h"
-#include "proofs/internal/worker_process.h"
+#include "proofs/worker_process.h"
 #include "proofs/internal/timely_bounds.h"
 #include "proofs/mapped_at_time.h"
 

@@ -23,6 +23,16 @@ TEST(SweepCommand, TableRowsPerSpeedAndLeastSpeedBetweenTheClosedFormsNeighbours
   EXPECT_NE(r.err.find("3/3"), std::string::npos) << "progress bar on stderr: " << r.err;
 }
 
+TEST(SweepCommand, WorkerProcessesGiveTheRowsOfOneProcess) {
+  const std::string r400 = std::string(CLM_DATA_DIR) + "/r400.json";
+  const auto one = test::run_clm({"sweep", kStraight, r400, "--speeds", "22:26:2", "--tol", "1", "--json"});
+  const auto three = test::run_clm({"sweep", kStraight, r400, "--speeds", "22:26:2", "--tol", "1", "--jobs", "3", "--json"});
+  ASSERT_EQ(one.status, 0) << one.err;
+  ASSERT_EQ(three.status, 0) << three.err;
+  EXPECT_EQ(nlohmann::json::parse(three.out), nlohmann::json::parse(one.out));
+  EXPECT_EQ(nlohmann::json::parse(three.out)["rows"].size(), 6u);
+}
+
 TEST(SweepCommand, ShardsMergeToTheWholeSweep) {
   const auto whole = test::run_clm({"sweep", kStraight, "--speeds", "20:30:5", "--tol", "1", "--json"});
   const auto a = test::run_clm({"sweep", kStraight, "--speeds", "20:30:5", "--tol", "1", "--shard", "0/2", "--json"});

@@ -1,9 +1,11 @@
 #pragma once
-/// \file Work in forked child processes. CGAL's polygon operations on
-/// circle segments are not safe to run from two threads even on const
-/// operands (CGAL issue 6141; clm crashed that way, see issue 7), so
-/// parallel work goes to processes: after the fork a child shares nothing
-/// with its parent and talks to it only in lines of text.
+/// \file Work in forked child processes: clm's only form of parallelism.
+/// CGAL's polygon operations on circle segments are not safe to run from two
+/// threads even on const operands (CGAL issue 6141; clm crashed that way, see
+/// issue 7), and region.cpp is built with CGAL_HAS_NO_THREADS (the lazy
+/// kernel's per-value std::call_once cost a futex syscall each, a third of
+/// the run time), so parallel work goes to processes: after the fork a child
+/// shares nothing with its parent and talks to it only in lines of text.
 
 #include <sys/types.h>
 

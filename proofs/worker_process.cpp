@@ -1,4 +1,4 @@
-#include "proofs/internal/worker_process.h"
+#include "proofs/worker_process.h"
 
 #include <poll.h>
 #include <sys/socket.h>
