@@ -6,11 +6,16 @@
 // and each one's time relative to clm, as one table. Every measurement runs
 // in its own child process so that its peak memory is its own.
 //
-//   bench_scenarios [--tol PP] [--only NAME,...] [--km 2,5,10,20] [--clm-only 1]
+//   bench_scenarios [--tol PP] [--jobs N] [--only NAME,...] [--km 2,5,10,20] [--clm-only 1]
+//
+// --jobs N gives clm N worker processes (TemporalOptions::workers); its
+// memory is then reported as its own peak plus N times the largest worker's
+// (an upper bound: the workers share their parent's pages until they write).
 
 #include "app/io/number_text.h"
 #include "app/io/scenario_reader.h"
 #include "baselines/polygon_baseline.h"
+#include "geometry/input_error.h"
 #include "baselines/raster_baseline.h"
 #include "geometry/random_path.h"
 #include "planner/planner.h"
@@ -40,8 +45,9 @@ struct Measured {
 };
 
 /// Runs `work` in a child; it returns its coverage text. Time is taken in
-/// the child around `work` only, memory is the child's peak resident set.
-Measured in_child(const std::function<std::string()>& work) {
+/// the child around `work` only, memory is the child's peak resident set,
+/// plus `workers` times that of the largest process it forked.
+Measured in_child(const std::function<std::string()>& work, std::size_t workers = 0) {
   int fds[2];
   if (pipe(fds) != 0) return {};
   const pid_t pid = fork();
@@ -50,7 +56,11 @@ Measured in_child(const std::function<std::string()>& work) {
     const auto start = std::chrono::steady_clock::now();
     const std::string coverage = work();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const std::string message = std::to_string(seconds) + "\n" + coverage;
+    rusage self{}, forked{};
+    getrusage(RUSAGE_SELF, &self);
+    getrusage(RUSAGE_CHILDREN, &forked);
+    const double kib = static_cast<double>(self.ru_maxrss) + static_cast<double>(workers) * static_cast<double>(forked.ru_maxrss);
+    const std::string message = std::to_string(seconds) + "\n" + std::to_string(kib) + "\n" + coverage;
     (void)!write(fds[1], message.data(), message.size());
     close(fds[1]);
     _exit(0);
@@ -61,14 +71,13 @@ Measured in_child(const std::function<std::string()>& work) {
   for (ssize_t n; (n = read(fds[0], buffer, sizeof buffer)) > 0;) message.append(buffer, static_cast<std::size_t>(n));
   close(fds[0]);
   int status = 0;
-  rusage usage{};
-  wait4(pid, &status, 0, &usage);
+  waitpid(pid, &status, 0);
   Measured m;
-  const auto newline = message.find('\n');
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || newline == std::string::npos) return m;
-  m.seconds = std::stod(message.substr(0, newline));
-  m.coverage = message.substr(newline + 1);
-  m.peak_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;
+  const auto first = message.find('\n'), second = message.find('\n', first + 1);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || second == std::string::npos) return m;
+  m.seconds = std::stod(message.substr(0, first));
+  m.peak_mib = std::stod(message.substr(first + 1, second - first - 1)) / 1024.0;
+  m.coverage = message.substr(second + 1);
   m.ok = true;
   return m;
 }
@@ -79,11 +88,12 @@ std::string fixed(double x, int digits) {
   return text;
 }
 
-std::string clm_coverage(const clm::Scenario& scenario, const clm::Plan& plan, const clm::Rational& tol) {
+std::string clm_coverage(const clm::Scenario& scenario, const clm::Plan& plan, const clm::Rational& tol, std::size_t workers) {
   const clm::Corridor corridor(scenario.path, scenario.w);
   const clm::SpatialResult spatial = clm::verify_spatial(corridor, plan, scenario.f);
   clm::TemporalOptions options;
   options.tolerance_percent = tol;
+  options.workers = workers;
   const clm::TemporalResult r = clm::verify_temporal(corridor, plan, scenario, spatial, options);
   std::ostringstream text;
   text << "[" << r.coverage_percent.lo_decimal(7) << ", " << r.coverage_percent.hi_decimal(7) << "]";
@@ -105,16 +115,20 @@ int main(int argc, char** argv) {
   std::vector<std::string> only;
   std::vector<std::string> kms = {"2", "5", "10", "20"};
   bool clm_only = false;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string flag = argv[i], value = argv[i + 1];
-    if (flag == "--tol") tol = clm::parse_rational_text(value, "--tol");
-    else if (flag == "--only") only = split_list(value);
-    else if (flag == "--km") kms = split_list(value);
-    else if (flag == "--clm-only") clm_only = value == "1";
-    else {
-      std::cerr << "bench_scenarios: unknown option " << flag << "\n";
-      return 2;
+  std::size_t workers = 1;
+  try {
+    for (int i = 1; i + 1 < argc; i += 2) {
+      const std::string flag = argv[i], value = argv[i + 1];
+      if (flag == "--tol") tol = clm::parse_rational_text(value, "--tol");
+      else if (flag == "--only") only = split_list(value);
+      else if (flag == "--km") kms = split_list(value);
+      else if (flag == "--clm-only") clm_only = value == "1";
+      else if (flag == "--jobs") workers = clm::parse_whole_number(value, "--jobs", 1, 64);
+      else throw clm::InputError(flag, "unknown option");
     }
+  } catch (const clm::InputError& e) {
+    std::cerr << "bench_scenarios: " << e.what() << "\n";
+    return 2;
   }
   std::vector<clm::Scenario> scenarios;
   std::vector<std::filesystem::path> files;
@@ -138,7 +152,7 @@ int main(int argc, char** argv) {
   std::cout << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& scenario : scenarios) {
     const clm::Plan plan = clm::make_planner(scenario.planner)->plan(scenario);
-    const Measured exact = in_child([&] { return clm_coverage(scenario, plan, tol); });
+    const Measured exact = in_child([&] { return clm_coverage(scenario, plan, tol, workers); }, workers > 1 ? workers : 0);
     const clm::baseline::FloatScene scene(scenario, plan);
     Measured coarse, fine, polygon;
     if (!clm_only) {
