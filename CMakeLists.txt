@@ -60,6 +60,14 @@ if(NOT CLM_CGAL_CHECKS)
   list(APPEND CLM_REGION_DEFINITIONS NDEBUG CGAL_NDEBUG)
 endif()
 set_source_files_properties(geometry/region.cpp PROPERTIES COMPILE_DEFINITIONS "${CLM_REGION_DEFINITIONS}")
+# GMP's rationals allocate on nearly every operation; tcmalloc serves them
+# faster than glibc's malloc (verifier about 20 % faster, README "Measured").
+# Optional: the runtime library alone is enough (Debian libtcmalloc-minimal4).
+find_library(CLM_TCMALLOC NAMES tcmalloc_minimal libtcmalloc_minimal.so.4)
+if(CLM_TCMALLOC)
+  target_link_libraries(clm_geometry PUBLIC ${CLM_TCMALLOC})
+  message(STATUS "clm: allocator ${CLM_TCMALLOC}")
+endif()
 
 # --- planner: CLM and its variants, timelines -------------------------------
 add_library(clm_planner
