@@ -47,14 +47,16 @@ Region from_convex(const std::vector<Point2>& polygon) {
 
 }  // namespace
 
-Region clip_box(const Box& box, const std::vector<HalfPlane>& cuts) {
+std::vector<Point2> clip_box_vertices(const Box& box, const std::vector<HalfPlane>& cuts) {
   std::vector<Point2> polygon = box_corners(box);
   for (const auto& cut : cuts) {
     polygon = clipped(polygon, cut);
-    if (polygon.empty()) return Region();
+    if (polygon.empty()) break;
   }
-  return from_convex(polygon);
+  return polygon;
 }
+
+Region clip_box(const Box& box, const std::vector<HalfPlane>& cuts) { return from_convex(clip_box_vertices(box, cuts)); }
 
 Region box_region(const Box& box) { return from_convex(box_corners(box)); }
 

@@ -20,6 +20,10 @@ struct HalfPlane {
 /// region with rational vertices, possibly empty.
 Region clip_box(const Box& box, const std::vector<HalfPlane>& cuts);
 
+/// The vertices of the same convex polygon (counter-clockwise, possibly
+/// repeated; empty when nothing is left).
+std::vector<Point2> clip_box_vertices(const Box& box, const std::vector<HalfPlane>& cuts);
+
 /// The box itself as a region.
 Region box_region(const Box& box);
 

@@ -113,11 +113,25 @@ HalfPlaneBracket bracket_nonnegative(const LocalJet& g, const Box& box) {
   const Point2 c = box_center(box);
   const Vec2 e = half_extent(box);
   const Rational a = short_rational_near(g.dx), b = short_rational_near(g.dy), v = short_rational_near(g.value);
-  // |g(x) - (v + a (x - cx) + b (y - cy))| <= slack on the box.
-  const Rational slack = magnitude(g.value - Interval(v)) + magnitude(g.dx - Interval(a)) * e.x +
-                         magnitude(g.dy - Interval(b)) * e.y + g.hessian * squared_length(e) / 2;
-  const Rational rounded = simplest_rational_between(slack, slack * Rational(1000001, 1000000) + Rational(1, 1000000000000LL));
   const Rational c0 = v - a * c.x - b * c.y;
+  // L(x) = a x + b y + c0, and |g(x) - L(x)| <= R(x) = fixed + H |x - c|^2 / 2
+  // on the box.
+  const Rational fixed = magnitude(g.value - Interval(v)) + magnitude(g.dx - Interval(a)) * e.x + magnitude(g.dy - Interval(b)) * e.y;
+  const auto remainder_bound = [&](const Rational& squared_distance) -> Rational { return fixed + g.hessian * squared_distance / 2; };
+  // Slack s: {L >= s} implies g >= 0 and g >= 0 implies {L >= -s} on the box
+  // when R <= s wherever |L| <= s_max, s_max = max R over the box: points
+  // with |L| > s_max are decided by L alone (|g - L| <= s_max there), and in
+  // the strip |L| <= s_max, R <= s is what the two implications need. So s is
+  // the largest R over the strip's part of the box, at one of that convex
+  // polygon's vertices; repeated once with the narrower strip it gives.
+  Rational slack = remainder_bound(squared_length(e));
+  for (int round = 0; round < 2; ++round) {
+    const auto strip = clip_box_vertices(box, {{a, b, c0 + slack}, {-a, -b, slack - c0}});
+    Rational farthest = 0;
+    for (const auto& p : strip) farthest = std::max(farthest, Rational(squared_length(p - c)));
+    slack = std::min(slack, remainder_bound(farthest));
+  }
+  const Rational rounded = simplest_rational_between(slack, slack * Rational(1000001, 1000000) + Rational(1, 1000000000000LL));
   return {{a, b, c0 - rounded}, {a, b, c0 + rounded}};
 }
 

@@ -38,6 +38,42 @@ using PointFunction = std::function<Interval(const Point2&)>;
   return ::testing::AssertionSuccess() << inner_hits << " inner points";
 }
 
+/// `n` exact points of the line {h = shift} inside the box.
+std::vector<Point2> points_on_line(const HalfPlane& h, const Rational& shift, const Box& box, int n) {
+  std::vector<Point2> out;
+  const bool by_x = abs(h.b) >= abs(h.a);
+  for (int i = 0; i <= n; ++i) {
+    Point2 p;
+    if (by_x) {
+      p.x = box.lo.x + (box.hi.x - box.lo.x) * Rational(i, n);
+      p.y = (shift - h.c - h.a * p.x) / h.b;
+    } else {
+      p.y = box.lo.y + (box.hi.y - box.lo.y) * Rational(i, n);
+      p.x = (shift - h.c - h.b * p.y) / h.a;
+    }
+    if (p.x >= box.lo.x && p.x <= box.hi.x && p.y >= box.lo.y && p.y <= box.hi.y) out.push_back(p);
+  }
+  return out;
+}
+
+/// The slack is the least where it matters, next to g's zero line: g >= 0 all
+/// along the inner line, and g < 0 just beyond the outer one (a thousandth
+/// of the slack). Random points of the box almost never land there.
+::testing::AssertionResult brackets_hold_along_the_edges(const HalfPlaneBracket& b, const PointFunction& g, const Box& box) {
+  const Rational beyond = (b.outer.c - b.inner.c) / 2000;
+  int checked = 0;
+  for (const auto& x : points_on_line(b.inner, 0, box, 400)) {
+    ++checked;
+    if (g(x).is_certainly_negative()) return ::testing::AssertionFailure() << "g < 0 on the inner line";
+  }
+  for (const auto& x : points_on_line(b.outer, -beyond, box, 400)) {
+    ++checked;
+    if (g(x).is_certainly_positive()) return ::testing::AssertionFailure() << "g > 0 just outside the outer line";
+  }
+  if (checked < 100) return ::testing::AssertionFailure() << "only " << checked << " points of the lines in the box";
+  return ::testing::AssertionSuccess();
+}
+
 Box box_at(const Rational& x, const Rational& y, const Rational& half) { return {{x - half, y - half}, {x + half, y + half}}; }
 
 Interval angle_from_x_axis(const Point2& x, const Point2& c) { return atan2(Interval(x.y - c.y), Interval(x.x - c.x)); }
@@ -47,17 +83,24 @@ TEST(LocalJet, AngleBracketsAreSoundAndShrinkQuadratically) {
   std::mt19937_64 rng(seed);
   const Point2 c{3, -2};
   double previous_gap = 0;
-  for (const Rational half : {Rational(40), Rational(10), Rational(5, 2)}) {
+  for (const Rational& half : {Rational(40), Rational(10), Rational(5, 2)}) {
     const Box box = box_at(303, 98, half);
     const auto theta = angle_jet(box, c, {1, 0}, true);
     ASSERT_TRUE(theta.has_value());
-    // g = theta(x) - theta(centre): its zero line crosses the box.
-    const Interval level = angle_from_x_axis(box_center(box), c);
-    const HalfPlaneBracket b = bracket_nonnegative(*theta - constant_jet(level), box);
-    EXPECT_TRUE(brackets_hold(b, [&](const Point2& x) { return angle_from_x_axis(x, c) - level; }, box, rng)) << "seed " << seed;
+    // g = theta(x) - theta(centre) + w.(x - centre): its zero line crosses
+    // the box and bends (theta alone would have a straight ray for it).
+    const Point2 m = box_center(box);
+    const Vec2 w{Rational(1, 2000), Rational(-1, 3000)};
+    const Interval level = angle_from_x_axis(m, c);
+    const HalfPlaneBracket b = bracket_nonnegative(*theta - constant_jet(level) + linear_jet(box, w, m), box);
+    const PointFunction g = [&](const Point2& x) { return angle_from_x_axis(x, c) - level + Interval(dot(w, x - m)); };
+    EXPECT_TRUE(brackets_hold(b, g, box, rng)) << "seed " << seed;
+    EXPECT_TRUE(brackets_hold_along_the_edges(b, g, box)) << "half side " << to_exact_string(half);
     // Inner and outer differ by twice the slack, which is O(half^2).
     const double gap = (b.outer.c - b.inner.c).convert_to<double>();
-    if (previous_gap > 0) EXPECT_LT(gap, previous_gap / 10) << "slack must shrink like the square of the box";
+    if (previous_gap > 0) {
+      EXPECT_LT(gap, previous_gap / 10) << "slack must shrink like the square of the box";
+    }
     previous_gap = gap;
   }
 }
@@ -81,7 +124,7 @@ TEST(LocalJet, InverseTrigonometricRadialBracketsAreSound) {
   const Point2 c{0, 0};
   const Rational a = 50;
   const auto radius = [&](const Point2& x) { return sqrt(Interval(squared_length(x - c))); };
-  for (const Rational half : {Rational(20), Rational(3)}) {
+  for (const Rational& half : {Rational(20), Rational(3)}) {
     const Box box = box_at(90, 70, half);
     const auto asin_jet = radial_jet(box, c, asin_of_ratio(a));
     const auto acos_jet = radial_jet(box, c, acos_of_ratio(a));
@@ -91,7 +134,12 @@ TEST(LocalJet, InverseTrigonometricRadialBracketsAreSound) {
       const Interval r = radius(x);
       return atan(Interval(a) / sqrt(r * r - Interval(a) * Interval(a))) - level;
     };
-    EXPECT_TRUE(brackets_hold(bracket_nonnegative(*asin_jet - constant_jet(level), box), asin_at, box, rng)) << "seed " << seed;
+    const HalfPlaneBracket asin_bracket = bracket_nonnegative(*asin_jet - constant_jet(level), box);
+    EXPECT_TRUE(brackets_hold(asin_bracket, asin_at, box, rng)) << "seed " << seed;
+    // (On the 40 m box the slack puts both lines outside the box.)
+    if (half < 10) {
+      EXPECT_TRUE(brackets_hold_along_the_edges(asin_bracket, asin_at, box));
+    }
     // acos(a/r) = pi/2 - asin(a/r): the same points, mirrored.
     const Interval acos_level = acos_jet->value;
     const auto acos_at = [&](const Point2& x) { return acos_level - (Interval::pi() / Interval(Rational(2)) - asin_at(x) - level); };
@@ -147,7 +195,9 @@ TEST(TimelyBounds, ArcLegCoverTimeMatchesAScanOfTheFootprint) {
         ++inside_points;
         EXPECT_LE(t, limit + 2 * step) << "seed " << seed << ": inner bound holds but the scan covers late";
       }
-      if (t < limit - 2 * step) EXPECT_TRUE(outer) << "seed " << seed << ": covered in time, outside the outer bound";
+      if (t < limit - 2 * step) {
+        EXPECT_TRUE(outer) << "seed " << seed << ": covered in time, outside the outer bound";
+      }
     }
   }
   EXPECT_GT(checked, 300);
