@@ -19,6 +19,13 @@ Rational short_rational_near(const Interval& x) {
 
 Vec2 half_extent(const Box& box) { return {(box.hi.x - box.lo.x) / 2, (box.hi.y - box.lo.y) / 2}; }
 
+struct Offsets {
+  Interval qx, qy;  ///< x - center over the box, by coordinate
+  Interval r4;      ///< |x - center|^4 over the box
+};
+Offsets offsets_over(const Box& box, const Point2& center);
+
+
 }  // namespace
 
 LocalJet& LocalJet::operator+=(const LocalJet& o) {
@@ -26,12 +33,17 @@ LocalJet& LocalJet::operator+=(const LocalJet& o) {
   dx += o.dx;
   dy += o.dy;
   hessian += o.hessian;
+  hxx += o.hxx;
+  hxy += o.hxy;
+  hyy += o.hyy;
   return *this;
 }
 
 LocalJet operator-(LocalJet a, const LocalJet& b) { return a += Interval(Rational(-1)) * b; }
 
-LocalJet operator*(const Interval& k, const LocalJet& g) { return {k * g.value, k * g.dx, k * g.dy, magnitude(k) * g.hessian}; }
+LocalJet operator*(const Interval& k, const LocalJet& g) {
+  return {k * g.value, k * g.dx, k * g.dy, magnitude(k) * g.hessian, k * g.hxx, k * g.hxy, k * g.hyy};
+}
 
 std::pair<Rational, Rational> squared_distance_range(const Box& box, const Point2& p) {
   const auto gap = [](const Rational& lo, const Rational& hi, const Rational& x) {
@@ -45,12 +57,22 @@ std::pair<Rational, Rational> squared_distance_range(const Box& box, const Point
   return {nx * nx + ny * ny, fx * fx + fy * fy};
 }
 
+namespace {
+
+Offsets offsets_over(const Box& box, const Point2& center) {
+  const auto [nearest, farthest] = squared_distance_range(box, center);
+  return {Interval(box.lo.x - center.x, box.hi.x - center.x), Interval(box.lo.y - center.y, box.hi.y - center.y),
+          Interval(nearest * nearest, farthest * farthest)};
+}
+
+}  // namespace
+
 Point2 box_center(const Box& box) { return {(box.lo.x + box.hi.x) / 2, (box.lo.y + box.hi.y) / 2}; }
 
-LocalJet constant_jet(const Interval& value) { return {value, Interval(), Interval(), 0}; }
+LocalJet constant_jet(const Interval& value) { return {value, Interval(), Interval(), 0, {}, {}, {}}; }
 
 LocalJet linear_jet(const Box& box, const Vec2& gradient, const Point2& origin) {
-  return {Interval(dot(gradient, box_center(box) - origin)), Interval(gradient.x), Interval(gradient.y), 0};
+  return {Interval(dot(gradient, box_center(box) - origin)), Interval(gradient.x), Interval(gradient.y), 0, {}, {}, {}};
 }
 
 std::optional<LocalJet> angle_jet(const Box& box, const Point2& center, const Vec2& zero, bool ccw) {
@@ -59,9 +81,17 @@ std::optional<LocalJet> angle_jet(const Box& box, const Point2& center, const Ve
   const Vec2 q = box_center(box) - center;
   const Interval sign(Rational(ccw ? 1 : -1));
   const Interval r2(squared_length(q));
-  // d(angle)/dx = (-q_y, q_x) / |q|^2; the Hessian has eigenvalues +-1/|q|^2.
-  return LocalJet{sign * atan2(Interval(cross(zero, q)), Interval(dot(zero, q))), sign * Interval(-q.y) / r2,
-                  sign * Interval(q.x) / r2, 1 / nearest};
+  // d(angle)/dx = (-q_y, q_x) / |q|^2; the Hessian has eigenvalues +-1/|q|^2
+  // and entries (2 q_x q_y, q_y^2 - q_x^2, -2 q_x q_y) / |q|^4.
+  const auto [qx, qy, r4] = offsets_over(box, center);
+  const Interval two(Rational(2));
+  return LocalJet{sign * atan2(Interval(cross(zero, q)), Interval(dot(zero, q))),
+                  sign * Interval(-q.y) / r2,
+                  sign * Interval(q.x) / r2,
+                  1 / nearest,
+                  sign * two * qx * qy / r4,
+                  sign * (qy * qy - qx * qx) / r4,
+                  Interval(Rational(-1)) * sign * two * qx * qy / r4};
 }
 
 std::optional<LocalJet> radial_jet(const Box& box, const Point2& center, const RadialFunction& h) {
@@ -73,9 +103,21 @@ std::optional<LocalJet> radial_jet(const Box& box, const Point2& center, const R
   const auto value = h.value(r), slope = h.first(r);
   const auto slope_range = h.first(r_range), bend_range = h.second(r_range);
   if (!value || !slope || !slope_range || !bend_range) return std::nullopt;
-  // Hessian of h(|x|): h'' along the radius, h'/r across it.
-  const Rational hessian = std::max(magnitude(*bend_range), magnitude(*slope_range / r_range));
-  return LocalJet{*value, *slope * Interval(q.x) / r, *slope * Interval(q.y) / r, hessian};
+  // Hessian of h(|x|): h'' along the radius, h'/r across it, so its entries
+  // are h'' q q^T / r^2 + (h'/r) (I - q q^T / r^2).
+  const Interval across = *slope_range / r_range;
+  const Rational hessian = std::max(magnitude(*bend_range), magnitude(across));
+  const auto [qx, qy, r4] = offsets_over(box, center);
+  const Interval r2_range(nearest, farthest);
+  const Interval xx = qx * qx / r2_range, xy = qx * qy / r2_range, yy = qy * qy / r2_range;
+  const Interval one(Rational(1));
+  return LocalJet{*value,
+                  *slope * Interval(q.x) / r,
+                  *slope * Interval(q.y) / r,
+                  hessian,
+                  *bend_range * xx + across * (one - xx),
+                  (*bend_range - across) * xy,
+                  *bend_range * yy + across * (one - yy)};
 }
 
 namespace {
@@ -114,22 +156,41 @@ HalfPlaneBracket bracket_nonnegative(const LocalJet& g, const Box& box) {
   const Vec2 e = half_extent(box);
   const Rational a = short_rational_near(g.dx), b = short_rational_near(g.dy), v = short_rational_near(g.value);
   const Rational c0 = v - a * c.x - b * c.y;
-  // L(x) = a x + b y + c0, and |g(x) - L(x)| <= R(x) = fixed + H |x - c|^2 / 2
-  // on the box.
+  // L(x) = a x + b y + c0 and |g(x) - L(x)| <= fixed + |d^T Hess d| / 2 on
+  // the box, d = x - c.
   const Rational fixed = magnitude(g.value - Interval(v)) + magnitude(g.dx - Interval(a)) * e.x + magnitude(g.dy - Interval(b)) * e.y;
-  const auto remainder_bound = [&](const Rational& squared_distance) -> Rational { return fixed + g.hessian * squared_distance / 2; };
+  // Second-order bounds over a convex polygon around c, from its vertices:
+  // the spectral norm times the largest |d|^2, and the entries along the
+  // line's direction t and normal n times the largest |d.t| and |d.n| (both
+  // linear, so largest at a vertex).
+  if (a == 0 && b == 0) return {{0, 0, v - fixed - g.hessian * squared_length(e) / 2}, {0, 0, v + fixed + g.hessian * squared_length(e) / 2}};
+  const Interval norm = sqrt(Interval(a * a + b * b));
+  const Interval nx = Interval(a) / norm, ny = Interval(b) / norm, tx = Interval(Rational(-1)) * ny, ty = nx;
+  const Interval two(Rational(2));
+  const Rational htt = magnitude(tx * tx * g.hxx + two * tx * ty * g.hxy + ty * ty * g.hyy);
+  const Rational htn = magnitude(tx * nx * g.hxx + (tx * ny + ty * nx) * g.hxy + ty * ny * g.hyy);
+  const Rational hnn = magnitude(nx * nx * g.hxx + two * nx * ny * g.hxy + ny * ny * g.hyy);
+  const auto remainder_over = [&](const std::vector<Point2>& polygon) -> Rational {
+    Rational farthest = 0, along = 0, off = 0;
+    for (const auto& p : polygon) {
+      const Vec2 d = p - c;
+      farthest = std::max(farthest, Rational(squared_length(d)));
+      along = std::max(along, magnitude(tx * Interval(d.x) + ty * Interval(d.y)));
+      off = std::max(off, magnitude(nx * Interval(d.x) + ny * Interval(d.y)));
+    }
+    const Rational isotropic = g.hessian * farthest;
+    const Rational oriented = htt * along * along + 2 * htn * along * off + hnn * off * off;
+    return fixed + std::min(isotropic, oriented) / 2;
+  };
   // Slack s: {L >= s} implies g >= 0 and g >= 0 implies {L >= -s} on the box
-  // when R <= s wherever |L| <= s_max, s_max = max R over the box: points
-  // with |L| > s_max are decided by L alone (|g - L| <= s_max there), and in
-  // the strip |L| <= s_max, R <= s is what the two implications need. So s is
-  // the largest R over the strip's part of the box, at one of that convex
-  // polygon's vertices; repeated once with the narrower strip it gives.
-  Rational slack = remainder_bound(squared_length(e));
+  // when the remainder is at most s wherever |L| <= s_max, s_max its bound
+  // over the whole box: points with |L| > s_max are decided by L alone, and
+  // in the strip |L| <= s_max a remainder below s is what the two
+  // implications need. So s is the bound over the strip's part of the box;
+  // repeated once with the narrower strip it gives.
+  Rational slack = remainder_over(clip_box_vertices(box, {}));
   for (int round = 0; round < 2; ++round) {
-    const auto strip = clip_box_vertices(box, {{a, b, c0 + slack}, {-a, -b, slack - c0}});
-    Rational farthest = 0;
-    for (const auto& p : strip) farthest = std::max(farthest, Rational(squared_length(p - c)));
-    slack = std::min(slack, remainder_bound(farthest));
+    slack = std::min(slack, remainder_over(clip_box_vertices(box, {{a, b, c0 + slack}, {-a, -b, slack - c0}})));
   }
   const Rational rounded = simplest_rational_between(slack, slack * Rational(1000001, 1000000) + Rational(1, 1000000000000LL));
   return {{a, b, c0 - rounded}, {a, b, c0 + rounded}};

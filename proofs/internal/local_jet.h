@@ -1,9 +1,12 @@
 #pragma once
 /// \file Smooth functions of the plane near a box, known well enough to bound
-/// them by half-planes: certified value and gradient at the box centre and a
-/// bound on the Hessian's spectral norm over the whole box. By Taylor's
-/// theorem |g(x) - g(c) - grad g(c).(x - c)| <= H |x - c|^2 / 2 on the box
-/// (it is convex, so the segment from c to x stays inside).
+/// them by half-planes: certified value and gradient at the box centre, a
+/// bound on the Hessian's spectral norm over the whole box and enclosures of
+/// its entries there. By Taylor's theorem g(x) - g(c) - grad g(c).(x - c) =
+/// d^T Hess(xi) d / 2 for d = x - c and some xi between c and x (the box is
+/// convex), so it is at most H |d|^2 / 2, and at most
+/// (|t^T Hess t| a^2 + 2 |t^T Hess n| a b + |n^T Hess n| b^2) / 2 for
+/// |d.t| <= a, |d.n| <= b along any orthonormal t, n.
 
 #include "geometry/corridor.h"
 #include "geometry/half_plane.h"
@@ -18,6 +21,7 @@ struct LocalJet {
   Interval dx;     ///< dg/dx at the centre
   Interval dy;     ///< dg/dy at the centre
   Rational hessian = 0;  ///< upper bound of |Hessian of g| (spectral norm) on the box
+  Interval hxx, hxy, hyy;  ///< the Hessian's entries, enclosed over the box
 
   LocalJet& operator+=(const LocalJet& o);
   friend LocalJet operator+(LocalJet a, const LocalJet& b) { return a += b; }

@@ -82,32 +82,60 @@ TEST(LocalJet, AngleBracketsAreSoundAndShrinkQuadratically) {
   const std::uint64_t seed = 11;
   std::mt19937_64 rng(seed);
   const Point2 c{3, -2};
-  double previous_gap = 0;
-  for (const Rational& half : {Rational(40), Rational(10), Rational(5, 2)}) {
-    const Box box = box_at(303, 98, half);
-    const auto theta = angle_jet(box, c, {1, 0}, true);
-    ASSERT_TRUE(theta.has_value());
-    // g = theta(x) - theta(centre) + w.(x - centre): its zero line crosses
-    // the box and bends (theta alone would have a straight ray for it).
-    const Point2 m = box_center(box);
-    const Vec2 w{Rational(1, 2000), Rational(-1, 3000)};
-    const Interval level = angle_from_x_axis(m, c);
-    const HalfPlaneBracket b = bracket_nonnegative(*theta - constant_jet(level) + linear_jet(box, w, m), box);
-    const PointFunction g = [&](const Point2& x) { return angle_from_x_axis(x, c) - level + Interval(dot(w, x - m)); };
-    EXPECT_TRUE(brackets_hold(b, g, box, rng)) << "seed " << seed;
-    EXPECT_TRUE(brackets_hold_along_the_edges(b, g, box)) << "half side " << to_exact_string(half);
-    // Inner and outer differ by twice the slack, which is O(half^2).
-    const double gap = (b.outer.c - b.inner.c).convert_to<double>();
-    if (previous_gap > 0) {
-      EXPECT_LT(gap, previous_gap / 10) << "slack must shrink like the square of the box";
+  // g = theta(x) - theta(m) + w.(x - m): its zero line crosses the box
+  // and bends (theta alone would have a straight ray for it). Box centres
+  // m - c = (300, 100): grad theta = (-1, 3) / 1000, so w = +-(3, 1) / 1000
+  // turns the zero line 45 degrees either way off the radius (where the
+  // curvature along it is largest), w = (1/2000, -1/3000) only a little.
+  for (const Vec2& w : {Vec2{Rational(1, 2000), Rational(-1, 3000)}, Vec2{Rational(3, 1000), Rational(1, 1000)},
+                        Vec2{Rational(-3, 1000), Rational(-1, 1000)}}) {
+    double previous_gap = 0;
+    for (const Rational& half : {Rational(40), Rational(10), Rational(5, 2)}) {
+      const Box box = box_at(303, 98, half);
+      const auto theta = angle_jet(box, c, {1, 0}, true);
+      ASSERT_TRUE(theta.has_value());
+      const Point2 m = box_center(box);
+      const Interval level = angle_from_x_axis(m, c);
+      const HalfPlaneBracket b = bracket_nonnegative(*theta - constant_jet(level) + linear_jet(box, w, m), box);
+      const PointFunction g = [&](const Point2& x) { return angle_from_x_axis(x, c) - level + Interval(dot(w, x - m)); };
+      EXPECT_TRUE(brackets_hold(b, g, box, rng)) << "seed " << seed;
+      EXPECT_TRUE(brackets_hold_along_the_edges(b, g, box)) << "half side " << to_exact_string(half);
+      // Inner and outer differ by twice the slack, which is O(half^2).
+      const double gap = (b.outer.c - b.inner.c).convert_to<double>();
+      if (previous_gap > 0) {
+        EXPECT_LT(gap, previous_gap / 10) << "slack must shrink like the square of the box";
+      }
+      previous_gap = gap;
     }
-    previous_gap = gap;
   }
 }
 
 TEST(LocalJet, AngleJetRefusesBoxesAroundTheCentre) {
   EXPECT_FALSE(angle_jet(box_at(0, 0, 1), {0, 0}, {1, 0}, true).has_value());
   EXPECT_FALSE(radial_jet(box_at(5, 5, 1), {5, 5}, asin_of_ratio(1)).has_value());
+}
+
+TEST(LocalJet, TiltedRadialBracketsAreSoundAlongTheirLines) {
+  // g = asin(a / r) - level + w.(x - m) near m = (90, 70), r = 114: grad asin
+  // is -0.00428 along the radius, so w = +-0.00428 times the tangent turns the
+  // zero line 45 degrees off the circle, where the Hessian's mixed entry
+  // matters most.
+  const Rational a = 50;
+  for (const Vec2& w : {Vec2{Rational(-263, 100000), Rational(338, 100000)}, Vec2{Rational(263, 100000), Rational(-338, 100000)}}) {
+    for (const Rational& half : {Rational(3), Rational(1, 2)}) {
+      const Box box = box_at(90, 70, half);
+      const Point2 m = box_center(box);
+      const auto asin_jet = radial_jet(box, {0, 0}, asin_of_ratio(a));
+      ASSERT_TRUE(asin_jet.has_value());
+      const Interval level = asin_jet->value;
+      const PointFunction g = [&](const Point2& x) {
+        const Interval r2(squared_length(x));
+        return atan(Interval(a) / sqrt(r2 - Interval(a) * Interval(a))) - level + Interval(dot(w, x - m));
+      };
+      const HalfPlaneBracket b = bracket_nonnegative(*asin_jet - constant_jet(level) + linear_jet(box, w, m), box);
+      EXPECT_TRUE(brackets_hold_along_the_edges(b, g, box)) << "half side " << to_exact_string(half);
+    }
+  }
 }
 
 TEST(LocalJet, ClockwiseAngleIsTheNegatedAngle) {
