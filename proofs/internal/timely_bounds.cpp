@@ -17,40 +17,58 @@ LocalJet line_cover_time(const LineLeg& line, const Interval& start, const Ratio
 /// Cover time on an arc leg of radius rho about c: the UAV at angle psi
 /// (from its start, in its direction) covers x = c + r (cos phi, sin phi)
 /// first when phi - psi = chi(r), the least angle at which x is inside the
-/// square: chi = asin(f / 2r) where the leading edge arrives first (r >= r_in)
-/// and acos((rho - f/2) / r) where the inner side does (r <= r_in), with
-/// r_in^2 = (rho - f/2)^2 + f^2/4. So tau_2 = t_s + rho (phi - chi(r)) / v.
-std::optional<LocalJet> arc_cover_time(const ArcLeg& arc, const Interval& start, const Rational& v, const Rational& f,
-                                       const Box& box) {
+/// square. Inside means |sin(phi - psi)| <= f / 2r and
+/// cos(phi - psi) >= (rho - f/2) / r, so chi = min(asin(f / 2r),
+/// acos((rho - f/2) / r)): the leading edge arrives first beyond
+/// r_in^2 = (rho - f/2)^2 + f^2/4, the inner side within it. So tau_2 =
+/// t_s + rho (phi - chi(r)) / v is the later of the two times, each smooth,
+/// and {tau_2 <= e} = {tau_asin <= e} and {tau_acos <= e}: the times that
+/// bind somewhere on the box, or nothing where neither is defined on all of
+/// it (a box reaching r <= rho - f/2, or r <= f/2 beyond r_in).
+std::optional<std::vector<LocalJet>> arc_cover_times(const ArcLeg& arc, const Interval& start, const Rational& v,
+                                                     const Rational& f, const Box& box) {
   const auto rho = exact_sqrt(squared_length(arc.from - arc.center));
   if (!rho) return std::nullopt;
   const Rational inner_side = *rho - f / 2;
   // Beyond a quarter turn the angle's branch could wrap over the swath.
-  if (inner_side <= 0 || !(arc_angle(arc).hi_rational() < Rational(3, 2))) return std::nullopt;
+  if (inner_side < 0 || !(arc_angle(arc).hi_rational() < Rational(3, 2))) return std::nullopt;
   const Rational r_in2 = inner_side * inner_side + f * f / 4;
   const auto phi = angle_jet(box, arc.center, arc.from - arc.center, arc.ccw);
   if (!phi) return std::nullopt;
   const auto [nearest, farthest] = squared_distance_range(box, arc.center);
-  std::optional<LocalJet> chi;
-  if (nearest >= r_in2) chi = radial_jet(box, arc.center, asin_of_ratio(f / 2));
-  else if (farthest <= r_in2) chi = radial_jet(box, arc.center, acos_of_ratio(inner_side));
-  if (!chi) return std::nullopt;
-  return constant_jet(start) + Interval(*rho / v) * (*phi - *chi);
+  std::vector<LocalJet> out;
+  const auto add = [&](const std::optional<LocalJet>& chi) {
+    if (!chi) return false;
+    out.push_back(constant_jet(start) + Interval(*rho / v) * (*phi - *chi));
+    return true;
+  };
+  // The leading edge binds beyond r_in, the inner side within it. At
+  // rho = f/2 the inner side runs through the centre and r_in = f/2: points
+  // nearer are covered from phi - psi = acos(0) = pi/2 on.
+  if (farthest > r_in2 && !add(radial_jet(box, arc.center, asin_of_ratio(f / 2)))) return std::nullopt;
+  if (nearest < r_in2) {
+    const auto inner_chi = inner_side > 0 ? radial_jet(box, arc.center, acos_of_ratio(inner_side))
+                                          : std::optional<LocalJet>(constant_jet(Interval::pi() / Interval(Rational(2))));
+    if (!add(inner_chi)) return std::nullopt;
+  }
+  if (out.empty()) return std::nullopt;
+  return out;
 }
 
 }  // namespace
 
 std::optional<std::vector<HalfPlaneBracket>> timely_bounds(const Leg& leg, const Interval& start, const Rational& v,
                                                            const Rational& f, const LocalJet& expiry, const Box& box) {
-  std::optional<LocalJet> cover;
+  std::optional<std::vector<LocalJet>> covers;
   if (const auto* line = std::get_if<LineLeg>(&leg)) {
-    cover = line_cover_time(*line, start, v, f, box);
+    covers = std::vector<LocalJet>{line_cover_time(*line, start, v, f, box)};
   } else if (const auto* arc = std::get_if<ArcLeg>(&leg)) {
-    cover = arc_cover_time(*arc, start, v, f, box);
+    covers = arc_cover_times(*arc, start, v, f, box);
   }
-  if (!cover) return std::nullopt;
-  return std::vector<HalfPlaneBracket>{bracket_nonnegative(expiry - constant_jet(start), box),
-                                       bracket_nonnegative(expiry - *cover, box)};
+  if (!covers) return std::nullopt;
+  std::vector<HalfPlaneBracket> out = {bracket_nonnegative(expiry - constant_jet(start), box)};
+  for (const auto& cover : *covers) out.push_back(bracket_nonnegative(expiry - cover, box));
+  return out;
 }
 
 }  // namespace clm

@@ -13,10 +13,11 @@
 
 namespace clm {
 
-/// Brackets of both conditions, or nothing when the leg's cover time is not
-/// smooth on the box (an arc leg whose box straddles the radius where the
-/// footprint's leading edge stops being the first to arrive, or comes near
-/// the centre) so the caller falls back to time brackets.
+/// Brackets of every condition (on an arc leg tau_2 is the later of two
+/// smooth times, see timely_bounds.cpp, so there may be three), or nothing
+/// when a cover time that binds on the box is not smooth there (a box that
+/// reaches the inner edge of an arc leg's swath or its centre, an arc leg
+/// over 1.5 rad) so the caller falls back to time brackets.
 std::optional<std::vector<HalfPlaneBracket>> timely_bounds(const Leg& leg, const Interval& start, const Rational& v,
                                                            const Rational& f, const LocalJet& expiry, const Box& box);
 

@@ -194,22 +194,25 @@ std::optional<std::pair<double, double>> scanned_cover_time(const ArcLeg& arc, d
   return std::nullopt;
 }
 
-TEST(TimelyBounds, ArcLegCoverTimeMatchesAScanOfTheFootprint) {
-  // An outer CLM transit: radius 550, f = 100, a tenth of a radian; expiry
-  // taken as a constant T, so {tau <= T} is what the leg flew by T.
-  const std::uint64_t seed = 13;
-  std::mt19937_64 rng(seed);
+/// A place to check a leg's bounds at, and whether bounds must come back.
+struct Place {
+  int x, y, half;
+  bool bounded;
+};
+
+/// Compares the bounds of {tau <= T} with a scan of the footprint at random
+/// points of each place's box; counts the points checked and those inside.
+void check_arc_bounds(const ArcLeg& arc, const Rational& T, const std::vector<Place>& places, std::mt19937_64& rng,
+                      std::uint64_t seed, int& checked, int& inside_points) {
   const Rational v = 25, f = 100;
-  const ArcLeg arc{{0, 0}, {550, 0}, {Rational(550 * 99, 101), Rational(550 * 20, 101)}, true};  // 99-20-101 triangle
-  const Rational T = 2;  // the UAV has flown 50 m
-  int inside_points = 0, checked = 0;
-  for (const auto& [x, y] : {std::pair<int, int>{560, 40}, {510, 30}, {600, 60}, {480, 50}, {520, 95}}) {
-    const Box box = box_at(x, y, 6);
+  for (const auto& [x, y, half, bounded] : places) {
+    const Box box = box_at(x, y, half);
     const auto bounds = timely_bounds(arc, Interval(), v, f, constant_jet(Interval(T)), box);
-    if (!bounds) continue;  // straddles r_in: the caller falls back
+    EXPECT_EQ(bounds.has_value(), bounded) << x << ", " << y;
+    if (!bounds) continue;  // reaches inside the swath's inner edge: the caller falls back
     std::uniform_int_distribution<int> u(0, 1 << 16);
     for (int i = 0; i < 200; ++i) {
-      const Point2 p{box.lo.x + Rational(u(rng), 1 << 16) * 12, box.lo.y + Rational(u(rng), 1 << 16) * 12};
+      const Point2 p{box.lo.x + Rational(u(rng), 1 << 16) * 2 * half, box.lo.y + Rational(u(rng), 1 << 16) * 2 * half};
       const auto scan = scanned_cover_time(arc, 25, 100, p.x.convert_to<double>(), p.y.convert_to<double>());
       if (!scan) continue;  // not in the swath: the bounds say nothing there
       ++checked;
@@ -228,6 +231,36 @@ TEST(TimelyBounds, ArcLegCoverTimeMatchesAScanOfTheFootprint) {
       }
     }
   }
+}
+
+TEST(TimelyBounds, ArcLegCoverTimeMatchesAScanOfTheFootprint) {
+  // An outer CLM transit: radius 550, f = 100, a tenth of a radian; expiry
+  // taken as a constant T, so {tau <= T} is what the leg flew by T.
+  // r_in = 502.5 (500^2 + 50^2); the swath's inner edge is at r = 500.
+  const std::uint64_t seed = 13;
+  std::mt19937_64 rng(seed);
+  const ArcLeg arc{{0, 0}, {550, 0}, {Rational(550 * 99, 101), Rational(550 * 20, 101)}, true};  // 99-20-101 triangle
+  int inside_points = 0, checked = 0;
+  check_arc_bounds(arc, 2 /* the UAV has flown 50 m */,
+                   {{560, 40, 6, true}, {510, 30, 6, true}, {600, 60, 6, true}, {480, 50, 6, false}, {520, 95, 6, true},
+                    // straddling r_in, both times bind; the second where the leading edge is at T
+                    {502, 20, 2, true}, {493, 95, 1, true}},
+                   rng, seed, checked, inside_points);
+  EXPECT_GT(checked, 300);
+  EXPECT_GT(inside_points, 30);
+}
+
+TEST(TimelyBounds, InnerTurnOfRadiusHalfAFootprintMatchesAScan) {
+  // rho = f/2 = 50: the square's inner side runs through the centre, so a
+  // point nearer than 50 is covered once the UAV is a quarter turn short of
+  // it. After 25 m (0.5 rad) that is the ray at 0.5 + pi/2 = 2.07 rad, through
+  // (-9.6, 17.5) at r = 20.
+  const std::uint64_t seed = 14;
+  std::mt19937_64 rng(seed);
+  const ArcLeg arc{{0, 0}, {50, 0}, {30, 40}, true};
+  int inside_points = 0, checked = 0;
+  check_arc_bounds(arc, 1, {{-10, 17, 2, true}, {-5, 30, 3, true}, {10, 60, 3, true}, {0, 50, 4, false}}, rng, seed, checked,
+                   inside_points);
   EXPECT_GT(checked, 300);
   EXPECT_GT(inside_points, 30);
 }
