@@ -104,7 +104,7 @@ class CellEvaluator {
     const Region start = mapped_.start_square().intersected(near);
     std::vector<Region> inside = {start}, outside = {start};
     for (const auto& m : mapped_.moving_legs()) {
-      if (!m.box.overlaps(box) || m.start.lo_rational() >= t_b) continue;
+      if (!m.box.overlaps(box) || m.start.lo_rational() >= t_b || arc_swath_misses(m.leg, scenario_.f, box)) continue;
       if (m.end.hi_rational() <= t_a) {
         inside.push_back(m.full.intersected(near));
         outside.push_back(inside.back());

@@ -57,6 +57,17 @@ std::optional<std::vector<LocalJet>> arc_cover_times(const ArcLeg& arc, const In
 
 }  // namespace
 
+bool arc_swath_misses(const Leg& leg, const Rational& f, const Box& box) {
+  const auto* arc = std::get_if<ArcLeg>(&leg);
+  if (arc == nullptr) return false;
+  const Rational rho2 = squared_length(arc->from - arc->center);
+  const auto rho = exact_sqrt(rho2);
+  if (!rho) return false;
+  const auto [nearest, farthest] = squared_distance_range(box, arc->center);
+  const Rational inner = *rho - f / 2, outer = *rho + f / 2;
+  return (inner > 0 && farthest < inner * inner) || nearest > outer * outer + f * f / 4;
+}
+
 std::optional<std::vector<HalfPlaneBracket>> timely_bounds(const Leg& leg, const Interval& start, const Rational& v,
                                                            const Rational& f, const LocalJet& expiry, const Box& box) {
   std::optional<std::vector<LocalJet>> covers;

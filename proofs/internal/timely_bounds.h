@@ -13,6 +13,12 @@
 
 namespace clm {
 
+/// True when an arc leg's swath certainly misses the box: the box lies
+/// inside the swath's inner radius rho - f/2 or beyond its outer corners'
+/// radius, sqrt((rho + f/2)^2 + f^2/4) (bounding boxes of arcs hold much of
+/// their inside). False for line legs and whenever in doubt.
+bool arc_swath_misses(const Leg& leg, const Rational& f, const Box& box);
+
 /// Brackets of every condition (on an arc leg tau_2 is the later of two
 /// smooth times, see timely_bounds.cpp, so there may be three), or nothing
 /// when a cover time that binds on the box is not smooth there (a box that

@@ -3,6 +3,8 @@
 // > 0, the outer one holds. Checked at seeded random exact points against a
 // direct evaluation of the function at the point (not through a jet).
 
+#include "geometry/half_plane.h"
+#include "geometry/swath.h"
 #include "planner/plan.h"
 #include "proofs/internal/local_jet.h"
 #include "proofs/internal/timely_bounds.h"
@@ -263,6 +265,28 @@ TEST(TimelyBounds, InnerTurnOfRadiusHalfAFootprintMatchesAScan) {
                    inside_points);
   EXPECT_GT(checked, 300);
   EXPECT_GT(inside_points, 30);
+}
+
+TEST(TimelyBounds, ArcSwathMissesOnlyBoxesTheExactSwathMisses) {
+  // A grid of 8 m boxes over the bounding box of an arc leg of radius 120
+  // (inner edge 70, outer corners at sqrt(170^2 + 50^2) = 177.2): wherever
+  // the test says "misses", the exact swath and the box share no area; and
+  // it does say so both inside the inner edge and beyond the corners.
+  const Rational f = 100;
+  const ArcLeg arc{{0, 0}, {120, 0}, {Rational(120 * 3, 5), Rational(120 * 4, 5)}, true};
+  const Region swath = arc_swath(arc.center, arc.from, arc.to, arc.ccw, f);
+  int inside = 0, beyond = 0;
+  for (int x = -60; x <= 190; x += 10) {
+    for (int y = -60; y <= 190; y += 10) {
+      const Box box = box_at(x, y, 4);
+      if (!arc_swath_misses(arc, f, box)) continue;
+      EXPECT_TRUE(swath.intersected(box_region(box)).is_empty()) << x << ", " << y;
+      (x * x + y * y < 100 * 100 ? inside : beyond) += 1;
+    }
+  }
+  EXPECT_GT(inside, 10);
+  EXPECT_GT(beyond, 10);
+  EXPECT_FALSE(arc_swath_misses(LineLeg{{0, 0}, {10, 0}}, f, box_at(500, 500, 1)));
 }
 
 }  // namespace
