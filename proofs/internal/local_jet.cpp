@@ -17,6 +17,18 @@ Rational short_rational_near(const Interval& x) {
   return simplest_rational_between(x.lo_rational() - slack, x.hi_rational() + slack);
 }
 
+/// Of two enclosures of nonnegative numbers, the one with the smaller upper
+/// end: a valid upper bound of their minimum, which is all the callers use.
+Interval min_of(const Interval& x, const Interval& y) { return x.hi_rational() <= y.hi_rational() ? x : y; }
+
+/// An enclosure of |x|.
+Interval abs_of(const Interval& x) {
+  const Rational lo = x.lo_rational(), hi = x.hi_rational();
+  if (lo >= 0) return x;
+  if (hi <= 0) return Interval(-hi, -lo);
+  return Interval(Rational(0), std::max(Rational(-lo), hi));
+}
+
 Vec2 half_extent(const Box& box) { return {(box.hi.x - box.lo.x) / 2, (box.hi.y - box.lo.y) / 2}; }
 
 struct Offsets {
@@ -156,41 +168,45 @@ HalfPlaneBracket bracket_nonnegative(const LocalJet& g, const Box& box) {
   const Vec2 e = half_extent(box);
   const Rational a = short_rational_near(g.dx), b = short_rational_near(g.dy), v = short_rational_near(g.value);
   const Rational c0 = v - a * c.x - b * c.y;
-  // L(x) = a x + b y + c0 and |g(x) - L(x)| <= fixed + |d^T Hess d| / 2 on
-  // the box, d = x - c.
+  // L(x) = a x + b y + c0 = v + (a, b).d and |g(x) - L(x)| <= fixed +
+  // |d^T Hess d| / 2 on the box, d = x - c.
   const Rational fixed = magnitude(g.value - Interval(v)) + magnitude(g.dx - Interval(a)) * e.x + magnitude(g.dy - Interval(b)) * e.y;
-  // Second-order bounds over a convex polygon around c, from its vertices:
-  // the spectral norm times the largest |d|^2, and the entries along the
-  // line's direction t and normal n times the largest |d.t| and |d.n| (both
-  // linear, so largest at a vertex).
-  if (a == 0 && b == 0) return {{0, 0, v - fixed - g.hessian * squared_length(e) / 2}, {0, 0, v + fixed + g.hessian * squared_length(e) / 2}};
+  if (a == 0 && b == 0) {
+    const Rational slack = fixed + g.hessian * squared_length(e) / 2;
+    return {{0, 0, v - slack}, {0, 0, v + slack}};
+  }
+  // The line's unit normal n and direction t.
   const Interval norm = sqrt(Interval(a * a + b * b));
-  const Interval nx = Interval(a) / norm, ny = Interval(b) / norm, tx = Interval(Rational(-1)) * ny, ty = nx;
-  const Interval two(Rational(2));
-  const Rational htt = magnitude(tx * tx * g.hxx + two * tx * ty * g.hxy + ty * ty * g.hyy);
-  const Rational htn = magnitude(tx * nx * g.hxx + (tx * ny + ty * nx) * g.hxy + ty * ny * g.hyy);
-  const Rational hnn = magnitude(nx * nx * g.hxx + two * nx * ny * g.hxy + ny * ny * g.hyy);
-  const auto remainder_over = [&](const std::vector<Point2>& polygon) -> Rational {
-    Rational farthest = 0, along = 0, off = 0;
-    for (const auto& p : polygon) {
-      const Vec2 d = p - c;
-      farthest = std::max(farthest, Rational(squared_length(d)));
-      along = std::max(along, magnitude(tx * Interval(d.x) + ty * Interval(d.y)));
-      off = std::max(off, magnitude(nx * Interval(d.x) + ny * Interval(d.y)));
-    }
-    const Rational isotropic = g.hessian * farthest;
-    const Rational oriented = htt * along * along + 2 * htn * along * off + hnn * off * off;
-    return fixed + std::min(isotropic, oriented) / 2;
+  const Interval nx = Interval(a) / norm, ny = Interval(b) / norm, tx = -ny, ty = nx;
+  const Interval two(Rational(2)), ex(e.x), ey(e.y);
+  const Interval htt(magnitude(tx * tx * g.hxx + two * tx * ty * g.hxy + ty * ty * g.hyy));
+  const Interval htn(magnitude(tx * nx * g.hxx + (tx * ny + ty * nx) * g.hxy + ty * ny * g.hyy));
+  const Interval hnn(magnitude(nx * nx * g.hxx + two * nx * ny * g.hxy + ny * ny * g.hyy));
+  const Interval ax = abs_of(tx), ay = abs_of(ty), bx = abs_of(nx), by = abs_of(ny);
+  // The remainder's bound where |d.n| <= off on the box: there |d.t| <= along,
+  // from |d_x| <= e_x and |d_y| <= e_y (|(d.t) t_x| <= |d_x| + |(d.n) n_x|).
+  // Only upper ends count below: every quantity is nonnegative, and a
+  // quotient's upper end divides by the divisor's lower one.
+  const auto remainder_within = [&](const Interval& off) -> Rational {
+    Interval along = ex * ax + ey * ay;
+    if (!ax.contains(0)) along = min_of(along, (ex + off * bx) / ax);
+    if (!ay.contains(0)) along = min_of(along, (ey + off * by) / ay);
+    const Interval isotropic = Interval(g.hessian) * min_of(Interval(squared_length(e)), along * along + off * off);
+    const Interval oriented = htt * along * along + two * htn * along * off + hnn * off * off;
+    return fixed + (min_of(isotropic, oriented) / two).hi_rational();
   };
   // Slack s: {L >= s} implies g >= 0 and g >= 0 implies {L >= -s} on the box
   // when the remainder is at most s wherever |L| <= s_max, s_max its bound
   // over the whole box: points with |L| > s_max are decided by L alone, and
   // in the strip |L| <= s_max a remainder below s is what the two
-  // implications need. So s is the bound over the strip's part of the box;
-  // repeated once with the narrower strip it gives.
-  Rational slack = remainder_over(clip_box_vertices(box, {}));
+  // implications need. In the strip |d.n| = |L - v| / |(a, b)| <= (s_max +
+  // |v|) / |(a, b)|, so s is the bound there; repeated with the narrower
+  // strip it gives.
+  const Interval box_off = ex * bx + ey * by;
+  Rational slack = remainder_within(box_off);
   for (int round = 0; round < 2; ++round) {
-    slack = std::min(slack, remainder_over(clip_box_vertices(box, {{a, b, c0 + slack}, {-a, -b, slack - c0}})));
+    const Interval off = min_of(box_off, (Interval(slack) + Interval(abs(v))) / norm);
+    slack = std::min(slack, remainder_within(off));
   }
   const Rational rounded = simplest_rational_between(slack, slack * Rational(1000001, 1000000) + Rational(1, 1000000000000LL));
   return {{a, b, c0 - rounded}, {a, b, c0 + rounded}};
