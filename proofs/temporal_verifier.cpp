@@ -376,6 +376,28 @@ std::optional<Refinement> narrow_in_workers(const CellEvaluator& evaluator, cons
   return total;
 }
 
+/// Narrows the enclosure of cells known to fail in `workers` processes,
+/// after refining here until each would get kCellsPerWorker undecided cells;
+/// here after all if a worker died. `evaluations` have been spent already.
+Refinement narrow_in_parallel(const CellEvaluator& evaluator, const Path& path, std::vector<Cell>& cells, std::size_t workers,
+                              double tol_area, std::size_t budget, std::size_t evaluations, const ExpiryOf& expiry_of) {
+  const auto left = [&] { return budget > evaluations ? budget - evaluations : 0; };
+  const auto undecided = [&] {
+    return static_cast<std::size_t>(std::count_if(cells.begin(), cells.end(), [](const Cell& c) { return c.width() > 0; }));
+  };
+  while (left() > 0 && undecided() < kCellsPerWorker * workers) {
+    const std::size_t n = refine(evaluator, path, cells, Goal{tol_area, std::min(left(), 2 * kBatch), false, true, 0});
+    if (n == 0) break;
+    evaluations += n;
+  }
+  if (auto narrowed = narrow_in_workers(evaluator, path, cells, workers, tol_area, left(), expiry_of)) {
+    narrowed->evaluations += evaluations;
+    return std::move(*narrowed);
+  }
+  evaluations += refine(evaluator, path, cells, Goal{tol_area, left(), false, true, 0});
+  return summary_of(cells, evaluations, expiry_of);
+}
+
 }  // namespace
 
 TemporalResult verify_temporal(const Corridor& corridor, const Plan& plan, const Scenario& scenario,
@@ -409,28 +431,13 @@ TemporalResult verify_temporal(const Corridor& corridor, const Plan& plan, const
   // cells to the end for want of a failure of its own.
   const bool parallel = options.workers > 1 && !options.status_only;
   const std::size_t budget = options.max_cell_evaluations;
-  const auto left = [&] { return budget > evaluations ? budget - evaluations : 0; };
-  evaluations += refine(evaluator, corridor.path(), cells, Goal{tol_area, left(), options.status_only || parallel, false, 0});
+  evaluations += refine(evaluator, corridor.path(), cells,
+                        Goal{tol_area, budget > evaluations ? budget - evaluations : 0, options.status_only || parallel, false, 0});
   Refinement r = summary_of(cells, evaluations, expiry_of);
-  if (parallel && r.certainly_late && left() > 0 && total_width(cells) > tol_area) {
-    // Enough undecided cells that dealing them out shares the work evenly.
-    while (left() > 0 && static_cast<std::size_t>(std::count_if(cells.begin(), cells.end(), [](const Cell& c) {
-             return c.width() > 0;
-           })) < kCellsPerWorker * options.workers) {
-      const std::size_t n = refine(evaluator, corridor.path(), cells, Goal{tol_area, std::min(left(), 2 * kBatch), false, true, 0});
-      if (n == 0) break;
-      evaluations += n;
-    }
-    auto narrowed = narrow_in_workers(evaluator, corridor.path(), cells, options.workers, tol_area, left(), expiry_of);
-    if (!narrowed) {
-      // A worker died: do its work here after all.
-      evaluations += refine(evaluator, corridor.path(), cells, Goal{tol_area, left(), false, true, 0});
-      narrowed = summary_of(cells, evaluations, expiry_of);
-    } else {
-      narrowed->evaluations += evaluations;
-    }
-    if (r.first_late) keep_earliest(narrowed->first_late, r.first_late->witness, expiry_of);
-    r = std::move(*narrowed);
+  if (parallel && r.certainly_late && evaluations < budget && total_width(cells) > tol_area) {
+    Refinement narrowed = narrow_in_parallel(evaluator, corridor.path(), cells, options.workers, tol_area, budget, evaluations, expiry_of);
+    if (r.first_late) keep_earliest(narrowed.first_late, r.first_late->witness, expiry_of);
+    r = std::move(narrowed);
   }
   out.cell_evaluations = r.evaluations;
 
