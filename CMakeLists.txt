@@ -142,6 +142,7 @@ if(CLM_BUILD_TESTS)
     tests/proofs/spatial_verifier_test.cpp
     tests/proofs/temporal_verifier_test.cpp
     tests/proofs/internal/local_jet_test.cpp
+    tests/proofs/mapped_at_time_test.cpp
     tests/proofs/worker_process_test.cpp
     tests/app/bad_input_test.cpp
     tests/app/plan_file_test.cpp

@@ -55,6 +55,8 @@ class Corridor {
   const Region& region() const { return region_; }
   /// One piece's part of C.
   const Region& piece_region(std::size_t i) const { return pieces_.at(i); }
+  /// A box around it.
+  const Box& piece_box(std::size_t i) const { return boxes_.at(i); }
   /// A(s): the union of D(u) for u from the path start to s.
   Region prefix(const PathPosition& s) const;
   /// The union of D(u) for u in [a, b].

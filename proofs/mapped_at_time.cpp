@@ -4,6 +4,9 @@
 #include "geometry/rotation.h"
 #include "geometry/swath.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace clm {
 
 namespace {
@@ -68,6 +71,44 @@ MappedAtTime::MappedAtTime(const Plan& plan, const Scenario& scenario)
     }
   }
   start_square_ = first_direction ? footprint_square(plan.start, *first_direction, f_) : Region();
+  grid_side_ = 2 * f_.convert_to<double>();
+  for (std::size_t i = 0; i < legs_.size(); ++i) {
+    if (!for_each_square(legs_[i].box, [&](long x, long y) { grid_[{x, y}].push_back(i); })) wide_.push_back(i);
+  }
+}
+
+template <class Visit>
+bool MappedAtTime::for_each_square(const Box& box, const Visit& visit) const {
+  // Boxes far out or over many squares are not gridded (see wide_).
+  constexpr double kReach = 1e12;
+  constexpr long kMostSquares = 4096;
+  const double lo_x = box.lo.x.convert_to<double>(), hi_x = box.hi.x.convert_to<double>();
+  const double lo_y = box.lo.y.convert_to<double>(), hi_y = box.hi.y.convert_to<double>();
+  if (!(std::abs(lo_x) < kReach && std::abs(hi_x) < kReach && std::abs(lo_y) < kReach && std::abs(hi_y) < kReach)) return false;
+  const auto square = [&](double q) { return static_cast<long>(std::floor(q / grid_side_)); };
+  const long x0 = square(lo_x) - 1, x1 = square(hi_x) + 1, y0 = square(lo_y) - 1, y1 = square(hi_y) + 1;
+  if ((x1 - x0 + 1) * (y1 - y0 + 1) > kMostSquares) return false;
+  for (long x = x0; x <= x1; ++x) {
+    for (long y = y0; y <= y1; ++y) visit(x, y);
+  }
+  return true;
+}
+
+std::vector<const MappedAtTime::MovingLeg*> MappedAtTime::legs_near(const Box& box) const {
+  std::vector<std::size_t> found = wide_;
+  const bool gridded = for_each_square(box, [&](long x, long y) {
+    const auto it = grid_.find({x, y});
+    if (it != grid_.end()) found.insert(found.end(), it->second.begin(), it->second.end());
+  });
+  std::vector<const MovingLeg*> out;
+  if (!gridded) {  // a huge box: every leg
+    for (const auto& m : legs_) out.push_back(&m);
+    return out;
+  }
+  std::sort(found.begin(), found.end());
+  found.erase(std::unique(found.begin(), found.end()), found.end());
+  for (const std::size_t i : found) out.push_back(&legs_[i]);
+  return out;
 }
 
 std::optional<Region> MappedAtTime::partial(const MovingLeg& m, const Rational& q, bool below) const {
@@ -110,8 +151,8 @@ Region MappedAtTime::at_most(const Rational& t, const Box& box) const {
 
 Region MappedAtTime::eventually(const Box& box) const {
   std::vector<Region> parts = {start_square_};
-  for (const auto& m : legs_) {
-    if (m.box.overlaps(box)) parts.push_back(m.full);
+  for (const MovingLeg* m : legs_near(box)) {
+    if (m->box.overlaps(box)) parts.push_back(m->full);
   }
   return Region::join_all(parts);
 }

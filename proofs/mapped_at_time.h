@@ -11,6 +11,7 @@
 #include "planner/scenario.h"
 #include "planner/timeline.h"
 
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -39,6 +40,10 @@ class MappedAtTime {
     Region full;
   };
   const std::vector<MovingLeg>& moving_legs() const { return legs_; }
+  /// The legs whose boxes may meet `box`, in plan order: every one whose
+  /// box does (callers still test exactly) and few others. A grid of the
+  /// legs' boxes keeps this from scanning the whole plan for each cell.
+  std::vector<const MovingLeg*> legs_near(const Box& box) const;
   /// The footprint at t = 0.
   const Region& start_square() const { return start_square_; }
   /// The part of a leg's swath flown by time t: inside the true one (below)
@@ -49,11 +54,21 @@ class MappedAtTime {
   /// The swath of leg i flown for a distance q (clipped), stopping at a
   /// rational point behind (below) or ahead of the true one.
   std::optional<Region> partial(const MovingLeg& leg, const Rational& q, bool below) const;
+  /// Calls visit(x, y) for the grid squares around the box; false (and no
+  /// call) for a box too far out or too large to grid.
+  template <class Visit>
+  bool for_each_square(const Box& box, const Visit& visit) const;
 
   Rational f_;
   Rational v_;
   UavTimeline timeline_;
   std::vector<MovingLeg> legs_;
+  /// Grid over the legs' boxes: leg indices by square of side grid_side_
+  /// (a filter only: squares are taken one wider on every side, so rounding
+  /// the boxes to doubles can drop no leg).
+  double grid_side_ = 1;
+  std::map<std::pair<long, long>, std::vector<std::size_t>> grid_;
+  std::vector<std::size_t> wide_;  ///< legs whose boxes are not gridded
   Region start_square_;
 };
 

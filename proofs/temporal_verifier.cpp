@@ -52,7 +52,7 @@ class CellEvaluator {
       Region cell = span;
       std::vector<Region> earlier;
       for (std::size_t j = 0; j + 1 < c.piece; ++j) {
-        if (sweep_box(path, corridor_.w(), j, 0, path.at_limit(j)).overlaps(box)) earlier.push_back(corridor_.piece_region(j));
+        if (corridor_.piece_box(j).overlaps(box)) earlier.push_back(corridor_.piece_region(j));
       }
       if (!earlier.empty()) cell = cell.minus(Region::join_all(earlier));
       // Only points mapped at some time can be late; the others are gaps.
@@ -103,7 +103,8 @@ class CellEvaluator {
     const Region near = box_region(box);
     const Region start = mapped_.start_square().intersected(near);
     std::vector<Region> inside = {start}, outside = {start};
-    for (const auto& m : mapped_.moving_legs()) {
+    for (const auto* near_leg : mapped_.legs_near(box)) {
+      const auto& m = *near_leg;
       if (!m.box.overlaps(box) || m.start.lo_rational() >= t_b || arc_swath_misses(m.leg, scenario_.f, box)) continue;
       if (m.end.hi_rational() <= t_a) {
         inside.push_back(m.full.intersected(near));

@@ -1,0 +1,42 @@
+#include "geometry/random_path.h"
+#include "planner/clm_certified_planner.h"
+#include "proofs/mapped_at_time.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+namespace clm {
+namespace {
+
+TEST(MappedAtTime, LegsNearHoldsEveryLegWhoseBoxMeetsTheBox) {
+  // Brute force over a seeded 5 km random path: small boxes where cells
+  // are, boxes larger than the grid takes, and one far outside.
+  const std::uint64_t seed = 21;
+  const Scenario sc{"random5km", random_path_in_p_of_length(seed, 5000, 400), 400, 100, 5, 40, 0, std::nullopt,
+                    "clm-certified", Side::right};
+  const Plan plan = ClmCertifiedPlanner().plan(sc);
+  const MappedAtTime mapped(plan, sc);
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int> coordinate(-3000, 3000), half(1, 300);
+  std::vector<Box> boxes = {{{-1000000, -1000000}, {1000000, 1000000}}, {{Rational(10) * 1000000000, 0}, {Rational(10) * 1000000001, 1}}};
+  for (int i = 0; i < 300; ++i) {
+    const Rational x(coordinate(rng)), y(coordinate(rng)), h(half(rng));
+    boxes.push_back({{x - h, y - h}, {x + h, y + h}});
+  }
+  std::size_t found_some = 0;
+  for (const auto& box : boxes) {
+    const auto near = mapped.legs_near(box);
+    for (const auto& m : mapped.moving_legs()) {
+      if (!m.box.overlaps(box)) continue;
+      ++found_some;
+      EXPECT_NE(std::find(near.begin(), near.end(), &m), near.end()) << "seed " << seed << ": a leg meeting the box is missing";
+    }
+    EXPECT_TRUE(std::is_sorted(near.begin(), near.end())) << "plan order";
+  }
+  EXPECT_GT(found_some, 300u);
+}
+
+}  // namespace
+}  // namespace clm
