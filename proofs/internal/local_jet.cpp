@@ -31,13 +31,6 @@ Interval abs_of(const Interval& x) {
 
 Vec2 half_extent(const Box& box) { return {(box.hi.x - box.lo.x) / 2, (box.hi.y - box.lo.y) / 2}; }
 
-struct Offsets {
-  Interval qx, qy;  ///< x - center over the box, by coordinate
-  Interval r4;      ///< |x - center|^4 over the box
-};
-Offsets offsets_over(const Box& box, const Point2& center);
-
-
 }  // namespace
 
 LocalJet& LocalJet::operator+=(const LocalJet& o) {
@@ -70,6 +63,12 @@ std::pair<Rational, Rational> squared_distance_range(const Box& box, const Point
 }
 
 namespace {
+
+/// x - center over the box, by coordinate, and |x - center|^4 there.
+struct Offsets {
+  Interval qx, qy;
+  Interval r4;
+};
 
 Offsets offsets_over(const Box& box, const Point2& center) {
   const auto [nearest, farthest] = squared_distance_range(box, center);
