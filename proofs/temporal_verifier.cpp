@@ -2,15 +2,15 @@
 
 #include "geometry/half_plane.h"
 #include "geometry/swath.h"
-#include "proofs/worker_process.h"
 #include "proofs/internal/timely_bounds.h"
 #include "proofs/mapped_at_time.h"
+#include "proofs/worker_process.h"
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <functional>
 #include <memory>
+#include <numeric>
 #include <sstream>
 
 namespace clm {
@@ -290,6 +290,14 @@ std::optional<Refinement> refinement_from_text(const std::string& text, const Ex
   return r;
 }
 
+/// A double as text that reads back as the same double (std::to_string
+/// keeps six decimals, and thresholds go far below 1e-6).
+std::string exact_double_text(double x) {
+  std::ostringstream out;
+  out.precision(17);
+  out << x;
+  return out.str();
+}
 
 /// A worker's side of the narrowing: its cells and its share of the budget.
 /// "narrow W" splits its cells down to width W and replies "width
@@ -306,10 +314,7 @@ class NarrowingWorker {
     double max_width = 0;
     if (!(in >> verb >> max_width) || verb != "narrow") return to_text(summary_of(cells_, spent_, expiry_of_));
     spent_ += refine(evaluator_, path_, cells_, Goal{0, share_ - std::min(share_, spent_), false, true, max_width});
-    std::ostringstream reply;
-    reply.precision(17);
-    reply << total_width(cells_) << ' ' << spent_;
-    return reply.str();
+    return exact_double_text(total_width(cells_)) + ' ' + std::to_string(spent_);
   }
 
  private:
@@ -347,7 +352,7 @@ std::optional<Refinement> narrow_in_workers(const CellEvaluator& evaluator, cons
   std::vector<WorkerProcess*> waiting(workers, nullptr);  // asked, not yet answered
   const auto ask = [&](std::size_t k) {
     threshold[k] /= std::sqrt(2.0);
-    waiting[k] = pool[k]->send("narrow " + std::to_string(threshold[k])) ? pool[k].get() : nullptr;
+    waiting[k] = pool[k]->send("narrow " + exact_double_text(threshold[k])) ? pool[k].get() : nullptr;
   };
   for (std::size_t k = 0; k < workers; ++k) ask(k);
   bool narrow_enough = false;
