@@ -137,6 +137,7 @@ if(CLM_BUILD_TESTS)
     tests/geometry/path_test.cpp
     tests/geometry/corridor_test.cpp
     tests/geometry/swath_test.cpp
+    tests/geometry/region_test.cpp
     tests/planner/clm_planner_test.cpp
     tests/proofs/worst_case_test.cpp
     tests/proofs/spatial_verifier_test.cpp

@@ -46,25 +46,32 @@ std::string to_decimal(mpfr_srcptr x, int digits, mpfr_rnd_t mode) {
   return sign + text;
 }
 
+thread_local mpfr_prec_t working_precision_bits = Interval::kPrecisionBits;
+
 }  // namespace
 
+mpfr_prec_t Interval::working_precision() { return working_precision_bits; }
+
+Interval::PrecisionScope::PrecisionScope(mpfr_prec_t bits) : saved_(working_precision_bits) { working_precision_bits = bits; }
+Interval::PrecisionScope::~PrecisionScope() { working_precision_bits = saved_; }
+
 Interval::Interval() {
-  mpfi_init2(value_, kPrecisionBits);
+  mpfi_init2(value_, working_precision_bits);
   mpfi_set_ui(value_, 0);
 }
 
 Interval::Interval(const Rational& q) {
-  mpfi_init2(value_, kPrecisionBits);
+  mpfi_init2(value_, working_precision_bits);
   mpfi_set_q(value_, gmp(q));
 }
 
 Interval::Interval(const Rational& lo, const Rational& hi) {
-  mpfi_init2(value_, kPrecisionBits);
+  mpfi_init2(value_, working_precision_bits);
   mpfi_interv_q(value_, gmp(lo), gmp(hi));
 }
 
 Interval::Interval(const Interval& other) {
-  mpfi_init2(value_, kPrecisionBits);
+  mpfi_init2(value_, working_precision_bits);
   mpfi_set(value_, other.value_);
 }
 

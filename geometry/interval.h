@@ -19,6 +19,25 @@ class Interval {
   /// stay far below the 1e-12 relative width the reports promise.
   static constexpr mpfr_prec_t kPrecisionBits = 256;
 
+  /// Precision of intervals made from now on in this thread (kPrecisionBits
+  /// unless a scope lowers it). Soundness never depends on it (rounding is
+  /// outward at any precision); only how tight enclosures are.
+  static mpfr_prec_t working_precision();
+  /// Sets the working precision for its lifetime: where many small
+  /// enclosures feed only conservative bounds (a cell of the temporal
+  /// verifier), 128 bits cost much less than 256 and lose nothing that
+  /// shows.
+  class PrecisionScope {
+   public:
+    explicit PrecisionScope(mpfr_prec_t bits);
+    ~PrecisionScope();
+    PrecisionScope(const PrecisionScope&) = delete;
+    PrecisionScope& operator=(const PrecisionScope&) = delete;
+
+   private:
+    mpfr_prec_t saved_;
+  };
+
   Interval();  ///< [0, 0]
   explicit Interval(const Rational& q);
   Interval(const Rational& lo, const Rational& hi);

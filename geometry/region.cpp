@@ -260,6 +260,31 @@ CertifiedArea Region::area() const {
   return area;
 }
 
+namespace {
+
+/// Walks every boundary curve of a face (outer and inner CCBs), calling
+/// visit(halfedge).
+template <class Face, class Visit>
+void walk_face(const Face& face, const Visit& visit) {
+  const auto walk = [&](auto circulator) {
+    const auto first = circulator;
+    do {
+      visit(circulator);
+    } while (++circulator != first);
+  };
+  walk(face->outer_ccb());
+  for (auto hole = face->inner_ccbs_begin(); hole != face->inner_ccbs_end(); ++hole) walk(*hole);
+}
+
+/// The face's witness, or logic_error (every bounded face has inner points).
+Point2 witness_of(const std::vector<XCurve>& curves, const std::vector<Interval>& xs) {
+  const auto witness = face_witness(curves, xs);
+  if (!witness) throw std::logic_error("Region: no witness point found for a face");
+  return *witness;
+}
+
+}  // namespace
+
 std::vector<RegionFace> Region::faces() const {
   std::vector<RegionFace> out;
   const auto& arrangement = impl_->set.arrangement();
@@ -268,25 +293,33 @@ std::vector<RegionFace> Region::faces() const {
     RegionFace result;
     std::vector<XCurve> curves;
     std::vector<Interval> xs;
-    const auto walk = [&](auto circulator) {
-      const auto first = circulator;
-      do {
-        add_halfedge_term(circulator, result.area);
-        curves.push_back(circulator->curve());
-        const OneRootPoint& p = circulator->source()->point();
-        result.vertices.push_back({certified(p.x()), certified(p.y()),
-                                   is_rational(p) ? std::optional<Point2>(rational_point(p)) : std::nullopt});
-        xs.push_back(certified(p.x()));
-      } while (++circulator != first);
-    };
-    walk(face->outer_ccb());
-    for (auto hole = face->inner_ccbs_begin(); hole != face->inner_ccbs_end(); ++hole) walk(*hole);
-    const auto witness = face_witness(curves, xs);
-    if (!witness) throw std::logic_error("Region::faces: no witness point found for a face");
-    result.witness = *witness;
+    walk_face(face, [&](const auto& he) {
+      add_halfedge_term(he, result.area);
+      curves.push_back(he->curve());
+      const OneRootPoint& p = he->source()->point();
+      result.vertices.push_back({certified(p.x()), certified(p.y()),
+                                 is_rational(p) ? std::optional<Point2>(rational_point(p)) : std::nullopt});
+      xs.push_back(certified(p.x()));
+    });
+    result.witness = witness_of(curves, xs);
     out.push_back(std::move(result));
   }
   return out;
+}
+
+std::optional<Point2> Region::witness() const {
+  const auto& arrangement = impl_->set.arrangement();
+  for (auto face = arrangement.faces_begin(); face != arrangement.faces_end(); ++face) {
+    if (face->is_unbounded() || !face->contained()) continue;
+    std::vector<XCurve> curves;
+    std::vector<Interval> xs;
+    walk_face(face, [&](const auto& he) {
+      curves.push_back(he->curve());
+      xs.push_back(certified(he->source()->point().x()));
+    });
+    return witness_of(curves, xs);
+  }
+  return std::nullopt;
 }
 
 std::vector<std::vector<DrawingEdge>> Region::drawing_loops() const {

@@ -99,6 +99,9 @@ class Region {
   CertifiedArea area() const;
   /// The connected faces, each with a witness and its area.
   std::vector<RegionFace> faces() const;
+  /// The witness of the first face (faces().front().witness without the
+  /// areas and vertices), nothing when the region is empty.
+  std::optional<Point2> witness() const;
   /// Boundary loops (outer boundaries counter-clockwise, holes clockwise),
   /// for drawing.
   std::vector<std::vector<DrawingEdge>> drawing_loops() const;

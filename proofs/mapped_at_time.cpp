@@ -1,5 +1,6 @@
 #include "proofs/mapped_at_time.h"
 
+#include "geometry/half_plane.h"
 #include "geometry/quadratic_root.h"
 #include "geometry/rotation.h"
 #include "geometry/swath.h"
@@ -70,7 +71,10 @@ MappedAtTime::MappedAtTime(const Plan& plan, const Scenario& scenario)
       throw UnrepresentableSwath("legs[" + std::to_string(i) + "]: " + e.what());
     }
   }
-  start_square_ = first_direction ? footprint_square(plan.start, *first_direction, f_) : Region();
+  if (first_direction) {
+    start_square_ = footprint_square(plan.start, *first_direction, f_);
+    start_box_ = grown(plan.start, plan.start, f_);  // the square reaches f / sqrt 2 from its centre
+  }
   grid_side_ = 2 * f_.convert_to<double>();
   for (std::size_t i = 0; i < legs_.size(); ++i) {
     if (!for_each_square(legs_[i].box, [&](long x, long y) { grid_[{x, y}].push_back(i); })) wide_.push_back(i);
@@ -109,6 +113,11 @@ std::vector<const MappedAtTime::MovingLeg*> MappedAtTime::legs_near(const Box& b
   found.erase(std::unique(found.begin(), found.end()), found.end());
   for (const std::size_t i : found) out.push_back(&legs_[i]);
   return out;
+}
+
+Region MappedAtTime::start_square_within(const Box& box) const {
+  if (!start_box_ || !start_box_->overlaps(box)) return Region();
+  return start_square_.intersected(box_region(box));
 }
 
 std::optional<Region> MappedAtTime::partial(const MovingLeg& m, const Rational& q, bool below) const {

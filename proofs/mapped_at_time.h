@@ -46,6 +46,8 @@ class MappedAtTime {
   std::vector<const MovingLeg*> legs_near(const Box& box) const;
   /// The footprint at t = 0.
   const Region& start_square() const { return start_square_; }
+  /// Its part in the box (no CGAL work when the box is far from it).
+  Region start_square_within(const Box& box) const;
   /// The part of a leg's swath flown by time t: inside the true one (below)
   /// or containing it; nothing when the leg has not started.
   std::optional<Region> flown_by(const MovingLeg& leg, const Rational& t, bool below) const;
@@ -70,6 +72,7 @@ class MappedAtTime {
   std::map<std::pair<long, long>, std::vector<std::size_t>> grid_;
   std::vector<std::size_t> wide_;  ///< legs whose boxes are not gridded
   Region start_square_;
+  std::optional<Box> start_box_;  ///< around the start square; nothing when nothing moves
 };
 
 }  // namespace clm

@@ -41,6 +41,9 @@ class CellEvaluator {
   Interval expiry(const Interval& s) const { return Interval(t0_) + s / Interval(scenario_.v_gv); }
 
   void evaluate(Cell& c) const {
+    // Every interval here only feeds conservative bounds and one cell's
+    // area; 128 bits leave them far tighter than any tolerance and cost less.
+    const Interval::PrecisionScope precision(128);
     const Path& path = corridor_.path();
     const Box box = band_box(path, c.piece, c.from_at, c.to_at, c.band);
     const Region span = sweep_of_band(path, c.piece, c.from_at, c.to_at, c.band);
@@ -71,7 +74,7 @@ class CellEvaluator {
     const Region certainly_late = possibly_late.minus(timely_outside);
     if (certainly_late.is_empty()) return;
     c.late_lo = certainly_late.area().value();
-    c.late_witness = certainly_late.faces().front().witness;
+    c.late_witness = certainly_late.witness();
   }
 
  private:
@@ -101,7 +104,7 @@ class CellEvaluator {
     // Everything is cut to the box first: the cell lies in it, and small
     // pieces join much faster than whole swaths.
     const Region near = box_region(box);
-    const Region start = mapped_.start_square().intersected(near);
+    const Region start = mapped_.start_square_within(box);
     std::vector<Region> inside = {start}, outside = {start};
     for (const auto* near_leg : mapped_.legs_near(box)) {
       const auto& m = *near_leg;

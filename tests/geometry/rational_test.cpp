@@ -62,5 +62,30 @@ TEST(SimplestRational, MatchesBruteForceOnSmallIntervals) {
   }
 }
 
+TEST(IntervalPrecision, AScopeLowersItAndRestoresIt) {
+  const Interval fine = Interval::pi();
+  {
+    const Interval::PrecisionScope scope(64);
+    EXPECT_EQ(Interval::working_precision(), 64);
+    const Interval coarse = Interval::pi();
+    // Still an enclosure of pi, only wider: it holds the 256-bit one.
+    EXPECT_LE(coarse.lo_rational(), fine.lo_rational());
+    EXPECT_GE(coarse.hi_rational(), fine.hi_rational());
+    EXPECT_GT(coarse.width(), fine.width());
+    EXPECT_LT(coarse.width(), 1e-18);
+    {
+      const Interval::PrecisionScope inner(128);
+      EXPECT_EQ(Interval::working_precision(), 128);
+    }
+    EXPECT_EQ(Interval::working_precision(), 64);
+    // Mixed precisions: the result has the precision it was made with, and
+    // encloses 1/3 + pi.
+    const Interval sum = Interval(Rational(1, 3)) + fine;
+    EXPECT_TRUE((sum - fine).contains(Rational(1, 3)));
+  }
+  EXPECT_EQ(Interval::working_precision(), Interval::kPrecisionBits);
+  EXPECT_LT(Interval::pi().width(), 1e-70);
+}
+
 }  // namespace
 }  // namespace clm

@@ -1,3 +1,4 @@
+#include "geometry/half_plane.h"
 #include "geometry/random_path.h"
 #include "planner/clm_certified_planner.h"
 #include "proofs/mapped_at_time.h"
@@ -36,6 +37,24 @@ TEST(MappedAtTime, LegsNearHoldsEveryLegWhoseBoxMeetsTheBox) {
     EXPECT_TRUE(std::is_sorted(near.begin(), near.end())) << "plan order";
   }
   EXPECT_GT(found_some, 300u);
+}
+
+TEST(MappedAtTime, StartSquareWithinABoxIsItsExactPart) {
+  const Scenario sc{"straight", random_path_in_p_of_length(3, 600, 200), 200, 50, 5, 40, 0, std::nullopt, "clm", Side::right};
+  const MappedAtTime mapped(ClmCertifiedPlanner().plan(sc), sc);
+  const Region& square = mapped.start_square();
+  ASSERT_FALSE(square.is_empty());
+  const auto same = [](const Region& a, const Region& b) { return a.minus(b).is_empty() && b.minus(a).is_empty(); };
+  // Boxes around, through, touching and far from the square (side 50 about
+  // the path's start at the origin).
+  for (const Box& box : std::vector<Box>{{{-100, -100}, {100, 100}},
+                                         {{0, 0}, {10, 10}},
+                                         {{-40, -3}, {-20, 3}},
+                                         {{24, -60}, {Rational(357, 10), 60}},
+                                         {{36, 36}, {40, 40}},
+                                         {{1000, 1000}, {1001, 1001}}}) {
+    EXPECT_TRUE(same(mapped.start_square_within(box), square.intersected(box_region(box))));
+  }
 }
 
 }  // namespace
