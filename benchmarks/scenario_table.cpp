@@ -3,7 +3,10 @@
 //   clm     exact spatial + temporal verification (certified enclosure),
 //   raster  the paper's method at 1 m and 0.25 m cells,
 //   polygon Boost.Geometry in doubles, arcs linearised to 1 cm,
-// and each one's time relative to clm, as one table. Every measurement runs
+// and each one's time relative to clm, as one table; then clm again with
+// its enclosure only as narrow as the 0.25 m raster is accurate (the
+// raster's distance from the certified enclosure), timed against that
+// raster: the two at equal accuracy. Every measurement runs
 // in its own child process so that its peak memory is its own.
 //
 //   bench_scenarios [--tol PP] [--jobs N] [--only NAME,...] [--km 2,5,10,20] [--clm-only 1]
@@ -25,7 +28,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -101,6 +106,17 @@ std::string clm_coverage(const clm::Scenario& scenario, const clm::Plan& plan, c
   return text.str();
 }
 
+/// The 0.25 m raster's error in percentage points: how far its coverage is
+/// from the middle of clm's enclosure "[lo, hi]" (0 when either failed).
+double raster_error(const Measured& exact, const Measured& raster) {
+  double lo = 0, hi = 0, value = 0;
+  if (!exact.ok || !raster.ok || std::sscanf(exact.coverage.c_str(), "[%lf, %lf]", &lo, &hi) != 2 ||
+      std::sscanf(raster.coverage.c_str(), "%lf", &value) != 1) {
+    return 0;
+  }
+  return std::abs(value - (lo + hi) / 2);
+}
+
 std::vector<std::string> split_list(const std::string& text) {
   std::vector<std::string> out;
   std::stringstream in(text);
@@ -148,8 +164,8 @@ int main(int argc, char** argv) {
 
   std::cout << "| scenario | traversals | clm s | clm MiB | clm coverage % (certified) | s per traversal"
                " | raster 1 m s | MiB | coverage % | x clm | raster 0.25 m s | MiB | coverage % | x clm"
-               " | polygon s | MiB | coverage % | x clm |\n";
-  std::cout << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+               " | polygon s | MiB | coverage % | x clm | raster 0.25 m error pp | clm s at that tol | x raster 0.25 m |\n";
+  std::cout << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|" << std::endl;  // flushed before any fork
   for (const auto& scenario : scenarios) {
     const clm::Plan plan = clm::make_planner(scenario.planner)->plan(scenario);
     const Measured exact = in_child([&] { return clm_coverage(scenario, plan, tol, workers); }, workers > 1 ? workers : 0);
@@ -172,10 +188,19 @@ int main(int argc, char** argv) {
       }
       return cells.str();
     };
+    // clm at the raster's accuracy: an enclosure as wide as the raster's
+    // error (never narrower than asked).
+    std::string equal_accuracy = "- | - | -";
+    if (const double error = raster_error(exact, fine); error > 0) {
+      const clm::Rational eq_tol = std::max(tol, clm::Rational(error));
+      const Measured eq = in_child([&] { return clm_coverage(scenario, plan, eq_tol, workers); }, workers > 1 ? workers : 0);
+      equal_accuracy = fixed(error, 4) + " | " + (eq.ok ? fixed(eq.seconds, 2) : std::string("failed")) + " | " +
+                       (eq.ok && eq.seconds > 0 ? fixed(fine.seconds / eq.seconds, 2) : std::string("-"));
+    }
     const std::size_t traversals = plan.traversals.size();
     std::cout << "| " << scenario.name << " | " << traversals << " | " << row(exact, false) << " | "
               << (exact.ok && traversals ? fixed(exact.seconds / traversals, 3) : std::string("-")) << " | " << row(coarse, true)
-              << " | " << row(fine, true) << " | " << row(polygon, true) << " |" << std::endl;
+              << " | " << row(fine, true) << " | " << row(polygon, true) << " | " << equal_accuracy << " |" << std::endl;
   }
   return 0;
 }

@@ -159,9 +159,11 @@ Region MappedAtTime::at_most(const Rational& t, const Box& box) const {
 }
 
 Region MappedAtTime::eventually(const Box& box) const {
-  std::vector<Region> parts = {start_square_};
+  // Cut to the box first: small pieces join much faster than whole swaths.
+  const Region near = box_region(box);
+  std::vector<Region> parts = {start_square_within(box)};
   for (const MovingLeg* m : legs_near(box)) {
-    if (m->box.overlaps(box)) parts.push_back(m->full);
+    if (m->box.overlaps(box)) parts.push_back(m->full.intersected(near));
   }
   return Region::join_all(parts);
 }

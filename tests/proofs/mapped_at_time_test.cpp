@@ -57,5 +57,29 @@ TEST(MappedAtTime, StartSquareWithinABoxIsItsExactPart) {
   }
 }
 
+TEST(MappedAtTime, EventuallyIsTheWholePlansSwathsWithinTheBox) {
+  // Brute force: the start square and every swath joined, then cut.
+  const Scenario sc = {"r", random_path_in_p_of_length(5, 900, 200), 200, 50, 5, 40, 0, std::nullopt, "clm", Side::right};
+  const MappedAtTime mapped(ClmCertifiedPlanner().plan(sc), sc);
+  std::vector<Region> all = {mapped.start_square()};
+  for (const auto& m : mapped.moving_legs()) all.push_back(m.full);
+  const Region everything = Region::join_all(all);
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<int> offset(-60, 60), half(1, 120);
+  std::uniform_int_distribution<std::size_t> leg(0, mapped.moving_legs().size() - 1);
+  const auto same = [](const Region& a, const Region& b) { return a.minus(b).is_empty() && b.minus(a).is_empty(); };
+  int nonempty = 0;
+  for (int i = 0; i < 25; ++i) {
+    // Around a leg's box corner, so that most boxes hold swath edges.
+    const Point2& corner = mapped.moving_legs()[leg(rng)].box.lo;
+    const Rational x = corner.x + offset(rng), y = corner.y + offset(rng), h(half(rng));
+    const Box box{{x - h, y - h}, {x + h, y + Rational(h) / 2}};
+    const Region got = mapped.eventually(box);
+    nonempty += got.is_empty() ? 0 : 1;
+    EXPECT_TRUE(same(got, everything.intersected(box_region(box)))) << "box " << i;
+  }
+  EXPECT_GT(nonempty, 10);
+}
+
 }  // namespace
 }  // namespace clm
