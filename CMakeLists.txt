@@ -60,6 +60,11 @@ if(NOT CLM_CGAL_CHECKS)
   list(APPEND CLM_REGION_DEFINITIONS NDEBUG CGAL_NDEBUG)
 endif()
 set_source_files_properties(geometry/region.cpp PROPERTIES COMPILE_DEFINITIONS "${CLM_REGION_DEFINITIONS}")
+if(CLM_CGAL_CHECKS)
+  # Release flags carry -DNDEBUG, which would switch CGAL's checks off again;
+  # source options come after them on the command line.
+  set_source_files_properties(geometry/region.cpp PROPERTIES COMPILE_OPTIONS "-UNDEBUG")
+endif()
 # GMP's rationals allocate on nearly every operation; tcmalloc serves them
 # faster than glibc's malloc (verifier about 20 % faster, README "Measured").
 # Optional: the runtime library alone is enough (Debian libtcmalloc-minimal4).

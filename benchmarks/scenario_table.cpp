@@ -6,7 +6,8 @@
 // and each one's time relative to clm, as one table; then clm again with
 // its enclosure only as narrow as the 0.25 m raster is accurate (the
 // raster's distance from the certified enclosure), timed against that
-// raster: the two at equal accuracy. Every measurement runs
+// raster, and the same for the polygon baseline: each pair at equal
+// accuracy. Every measurement runs
 // in its own child process so that its peak memory is its own.
 //
 //   bench_scenarios [--tol PP] [--jobs N] [--only NAME,...] [--km 2,5,10,20] [--clm-only 1]
@@ -106,12 +107,12 @@ std::string clm_coverage(const clm::Scenario& scenario, const clm::Plan& plan, c
   return text.str();
 }
 
-/// The 0.25 m raster's error in percentage points: how far its coverage is
-/// from the middle of clm's enclosure "[lo, hi]" (0 when either failed).
-double raster_error(const Measured& exact, const Measured& raster) {
+/// A baseline's error in percentage points: how far its coverage is from
+/// the middle of clm's enclosure "[lo, hi]" (0 when either failed).
+double baseline_error(const Measured& exact, const Measured& baseline) {
   double lo = 0, hi = 0, value = 0;
-  if (!exact.ok || !raster.ok || std::sscanf(exact.coverage.c_str(), "[%lf, %lf]", &lo, &hi) != 2 ||
-      std::sscanf(raster.coverage.c_str(), "%lf", &value) != 1) {
+  if (!exact.ok || !baseline.ok || std::sscanf(exact.coverage.c_str(), "[%lf, %lf]", &lo, &hi) != 2 ||
+      std::sscanf(baseline.coverage.c_str(), "%lf", &value) != 1) {
     return 0;
   }
   return std::abs(value - (lo + hi) / 2);
@@ -164,8 +165,9 @@ int main(int argc, char** argv) {
 
   std::cout << "| scenario | traversals | clm s | clm MiB | clm coverage % (certified) | s per traversal"
                " | raster 1 m s | MiB | coverage % | x clm | raster 0.25 m s | MiB | coverage % | x clm"
-               " | polygon s | MiB | coverage % | x clm | raster 0.25 m error pp | clm s at that tol | x raster 0.25 m |\n";
-  std::cout << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|" << std::endl;  // flushed before any fork
+               " | polygon s | MiB | coverage % | x clm | raster 0.25 m error pp | clm s at that tol | x raster 0.25 m"
+               " | polygon error pp | clm s at that tol | x polygon |\n";
+  std::cout << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|" << std::endl;  // flushed before any fork
   for (const auto& scenario : scenarios) {
     const clm::Plan plan = clm::make_planner(scenario.planner)->plan(scenario);
     const Measured exact = in_child([&] { return clm_coverage(scenario, plan, tol, workers); }, workers > 1 ? workers : 0);
@@ -188,19 +190,22 @@ int main(int argc, char** argv) {
       }
       return cells.str();
     };
-    // clm at the raster's accuracy: an enclosure as wide as the raster's
-    // error (never narrower than asked).
-    std::string equal_accuracy = "- | - | -";
-    if (const double error = raster_error(exact, fine); error > 0) {
+    // clm at a baseline's accuracy: an enclosure as wide as the baseline's
+    // error (never narrower than asked), and the baseline's time over it.
+    const auto at_accuracy_of = [&](const Measured& baseline) -> std::string {
+      const double error = baseline_error(exact, baseline);
+      if (!(error > 0)) return "- | - | -";
       const clm::Rational eq_tol = std::max(tol, clm::Rational(error));
       const Measured eq = in_child([&] { return clm_coverage(scenario, plan, eq_tol, workers); }, workers > 1 ? workers : 0);
-      equal_accuracy = fixed(error, 4) + " | " + (eq.ok ? fixed(eq.seconds, 2) : std::string("failed")) + " | " +
-                       (eq.ok && eq.seconds > 0 ? fixed(fine.seconds / eq.seconds, 2) : std::string("-"));
-    }
+      return fixed(error, 4) + " | " + (eq.ok ? fixed(eq.seconds, 2) : std::string("failed")) + " | " +
+             (eq.ok && eq.seconds > 0 ? fixed(baseline.seconds / eq.seconds, 2) : std::string("-"));
+    };
+    const std::string equal_to_raster = at_accuracy_of(fine), equal_to_polygon = at_accuracy_of(polygon);
     const std::size_t traversals = plan.traversals.size();
     std::cout << "| " << scenario.name << " | " << traversals << " | " << row(exact, false) << " | "
               << (exact.ok && traversals ? fixed(exact.seconds / traversals, 3) : std::string("-")) << " | " << row(coarse, true)
-              << " | " << row(fine, true) << " | " << row(polygon, true) << " | " << equal_accuracy << " |" << std::endl;
+              << " | " << row(fine, true) << " | " << row(polygon, true) << " | " << equal_to_raster << " | "
+              << equal_to_polygon << " |" << std::endl;
   }
   return 0;
 }
