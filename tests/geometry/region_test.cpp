@@ -10,9 +10,8 @@ Region square(const Rational& x0, const Rational& y0, const Rational& side) {
   return box_region(Box{{x0, y0}, {x0 + side, y0 + side}});
 }
 
-/// A disk-like region about c: the square of half-side r with its four
-/// corners replaced by nothing but arcs (a full circle through rational
-/// points (c.x +- r, c.y), (c.x, c.y +- r)).
+/// The disk of radius r about c, as four quarter arcs through the rational
+/// points (c.x +- r, c.y) and (c.x, c.y +- r).
 Region circle_region(const Point2& c, const Rational& r) {
   Loop loop{{c.x + r, c.y}, {}};
   loop.arc_to({c.x, c.y + r}, c, true);
