@@ -434,6 +434,18 @@ TemporalResult verify_temporal(const Corridor& corridor, const Plan& plan, const
   std::vector<Cell> cells = initial_cells(corridor.path(), corridor.w(), scenario.f);
   for (auto& c : cells) evaluator.evaluate(c);
   std::size_t evaluations = cells.size();
+  // A cross-check of the cells against the spatial verifier: their mapped
+  // parts partition the mapped corridor, so their areas add up to the
+  // corridor's minus the gaps'. Cheap next to the refinement, and no
+  // result is reported from cells that fail it.
+  Interval mapped_area;
+  for (const auto& c : cells) mapped_area += c.eventually->area().value();
+  const Interval expected = corridor_area - spatial.gap_area;
+  if (mapped_area.is_certainly_less_than(expected) || expected.is_certainly_less_than(mapped_area)) {
+    out.reason = "internal cross-check failed: the cells' mapped area " + mapped_area.text() +
+                 " m^2 is not the corridor's minus the gaps', " + expected.text() + " m^2";
+    return out;
+  }
   // With workers, first decide the status here (cheap when a failure turns
   // up early; the whole job when none does), then narrow the enclosure in
   // parallel knowing that the corridor fails, so that no worker refines its
