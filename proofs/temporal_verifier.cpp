@@ -407,29 +407,39 @@ Refinement narrow_in_parallel(const CellEvaluator& evaluator, const Path& path, 
   return summary_of(cells, evaluations, expiry_of);
 }
 
+/// An undecided result that claims nothing: coverage anywhere in [0, 100] %,
+/// any part of the corridor possibly late, `never` what the spatial part
+/// knows of the gaps.
+TemporalResult nothing_known(const Interval& corridor_area, const Interval& never, std::string reason) {
+  TemporalResult out;
+  out.coverage_percent = Interval(Rational(0), Rational(100));
+  out.late_area = hull(Interval(), corridor_area);
+  out.never_area = never;
+  out.reason = std::move(reason);
+  return out;
+}
+
 }  // namespace
 
 TemporalResult verify_temporal(const Corridor& corridor, const Plan& plan, const Scenario& scenario,
                                const SpatialResult& spatial, const TemporalOptions& options) {
-  TemporalResult out;
+  const Interval corridor_area = corridor.region().area().value();
   if (spatial.gap_free == Certainty::undecided) {
-    out.reason = "spatial part undecided: " + spatial.reason;
-    return out;
+    return nothing_known(corridor_area, hull(Interval(), corridor_area), "spatial part undecided: " + spatial.reason);
   }
   std::optional<MappedAtTime> mapped;
   try {
     mapped.emplace(plan, scenario);
   } catch (const UnrepresentableSwath& e) {
-    out.reason = std::string("swath not exactly representable: ") + e.what();
-    return out;
+    return nothing_known(corridor_area, spatial.gap_area, std::string("swath not exactly representable: ") + e.what());
   }
+  TemporalResult out;
   const CellEvaluator evaluator(corridor, scenario, *mapped);
   const ExpiryOf expiry_of = [&](const Point2& x) -> std::optional<Interval> {
     const auto s = first_arc_length(corridor, {Interval(x.x), Interval(x.y), x});
     if (!s) return std::nullopt;
     return evaluator.expiry(*s);
   };
-  const Interval corridor_area = corridor.region().area().value();
   const double tol_area = options.tolerance_percent.convert_to<double>() / 100 * corridor_area.approx();
   std::vector<Cell> cells = initial_cells(corridor.path(), corridor.w(), scenario.f);
   for (auto& c : cells) evaluator.evaluate(c);
@@ -442,9 +452,9 @@ TemporalResult verify_temporal(const Corridor& corridor, const Plan& plan, const
   for (const auto& c : cells) mapped_area += c.eventually->area().value();
   const Interval expected = corridor_area - spatial.gap_area;
   if (mapped_area.is_certainly_less_than(expected) || expected.is_certainly_less_than(mapped_area)) {
-    out.reason = "internal cross-check failed: the cells' mapped area " + mapped_area.text() +
-                 " m^2 is not the corridor's minus the gaps', " + expected.text() + " m^2";
-    return out;
+    return nothing_known(corridor_area, spatial.gap_area,
+                         "internal cross-check failed: the cells' mapped area " + mapped_area.text() +
+                             " m^2 is not the corridor's minus the gaps', " + expected.text() + " m^2");
   }
   // With workers, first decide the status here (cheap when a failure turns
   // up early; the whole job when none does), then narrow the enclosure in

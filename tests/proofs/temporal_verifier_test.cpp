@@ -239,6 +239,26 @@ TEST(TemporalVerifier, FarAheadIsCompleteAndGapsAreNeverComplete) {
   }
 }
 
+TEST(TemporalVerifier, UndecidedClaimsNothing) {
+  // A leg of irrational length: neither part can be exact, and the temporal
+  // result must say so without a coverage figure that could be wrong.
+  const Scenario sc = straight_scenario(400, 100, 20, 4);
+  Plan plan;
+  plan.start = {0, 0};
+  plan.legs = {LineLeg{{0, 0}, {1, 1}}};
+  const TemporalResult r = verify_at(sc, plan);
+  EXPECT_EQ(r.status, TemporalStatus::undecided);
+  EXPECT_EQ(r.timely, Certainty::undecided);
+  EXPECT_FALSE(r.reason.empty());
+  EXPECT_FALSE(r.first_failure.has_value());
+  const Rational area = 400 * 400;
+  for (const Rational& x : {Rational(0), Rational(50), Rational(100)}) EXPECT_TRUE(r.coverage_percent.contains(x)) << x;
+  for (const Rational& x : {Rational(0), area}) {
+    EXPECT_TRUE(r.late_area.contains(x)) << x;
+    EXPECT_TRUE(r.never_area.contains(x)) << x;
+  }
+}
+
 TEST(TemporalVerifier, HorizonAtMostHalfAFootprintDefeatsEverySpeed) {
   // The UAV may leave traversal k only when s_dl + H >= s_{k+1} = (k+1) f; with
   // H <= f/2 that is when the deadline already reaches strip k+1 (which starts
