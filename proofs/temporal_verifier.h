@@ -56,7 +56,10 @@ struct TemporalResult {
 /// outside the inner bracket, certainly late where it lies outside the
 /// outer one; the cells whose late area is least known are split (across
 /// their longer side) until the enclosure is narrow enough. Points never
-/// mapped are the spatial gaps.
+/// mapped are the spatial gaps; the first cells' mapped parts must add up
+/// to the corridor minus those gaps (a cross-check of two different exact
+/// computations), else the result is undecided. An undecided result claims
+/// nothing it does not know: coverage in [0, 100] % at worst.
 TemporalResult verify_temporal(const Corridor& corridor, const Plan& plan, const Scenario& scenario,
                                const SpatialResult& spatial, const TemporalOptions& options = {});
 
