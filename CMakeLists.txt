@@ -292,6 +292,9 @@ if(CLM_BUILD_TESTS)
     tests/geometry/swath_test.cpp
     tests/geometry/region_test.cpp
     tests/geometry/random_path_test.cpp
+    tests/geometry/quadratic_root_test.cpp
+    tests/geometry/half_plane_test.cpp
+    tests/planner/timeline_test.cpp
     tests/planner/clm_planner_test.cpp
     tests/proofs/worst_case_test.cpp
     tests/proofs/spatial_verifier_test.cpp
@@ -305,6 +308,8 @@ if(CLM_BUILD_TESTS)
     tests/proofs/internal/local_jet_test.cpp
     tests/proofs/mapped_at_time_test.cpp
     tests/proofs/worker_process_test.cpp
+    tests/app/io/json_document_test.cpp
+    tests/app/io/scenario_reader_test.cpp
     tests/app/bad_input_test.cpp
     tests/app/plan_file_test.cpp
     tests/app/verify_command_test.cpp
