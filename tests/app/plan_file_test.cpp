@@ -4,6 +4,7 @@
 #include "test_data.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <fstream>
 #include <sstream>
@@ -37,10 +38,12 @@ TEST(PlanFile, CommandWritesAPlanThatReadsBackToThePlannersPlan) {
   ASSERT_EQ(r.status, 0) << r.err;
   const Scenario sc = test::load_scenario(scenario);
   EXPECT_EQ(read_plan(parse_json(slurp(out), "plan"), sc.path), ClmPlanner().plan(sc));
-  // Reading it back through the command gives the same report.
+  // Reading it back through the command gives the same report, to the byte.
   const auto again = test::run_clm({"plan", scenario, "--plan", out.string(), "--json"});
   ASSERT_EQ(again.status, 0) << again.err;
-  EXPECT_NE(again.out.find("\"traversals\": "), std::string::npos);
+  EXPECT_EQ(again.out, r.out);
+  const auto report = nlohmann::json::parse(r.out);
+  EXPECT_EQ(report["plan"]["traversals"], ClmPlanner().plan(sc).traversals.size());
 }
 
 struct BadPlan {
