@@ -1,6 +1,7 @@
 #include "geometry/path.h"
 
 #include "geometry/input_error.h"
+#include "geometry/tolerances.h"
 
 #include <algorithm>
 #include <string>
@@ -109,7 +110,7 @@ PathPosition position_at_most(const Path& path, const Rational& s) {
       }
       at = std::max(Rational(0), std::min(at, path.at_limit(i)));
       // A short rational just below: huge binary denominators slow everything after.
-      return {i, simplest_rational_between(std::max(Rational(0), Rational(at - Rational(1, 1000000000000LL))), at)};
+      return {i, simplest_rational_between(std::max(Rational(0), Rational(at - tolerance::kPositionBracketMeters)), at)};
     }
   }
   return path.end();
@@ -132,7 +133,7 @@ PathPosition position_at_least(const Path& path, const Rational& s) {
     if (at >= path.at_limit(i)) return path.normalised({i, path.at_limit(i)});
     at = std::max(Rational(0), at);
     // A short rational just above: huge binary denominators slow everything after.
-    return {i, simplest_rational_between(at, std::min(path.at_limit(i), Rational(at + Rational(1, 1000000000000LL))))};
+    return {i, simplest_rational_between(at, std::min(path.at_limit(i), Rational(at + tolerance::kPositionBracketMeters)))};
   }
   return path.end();
 }

@@ -1,6 +1,7 @@
 #include "geometry/rotation.h"
 
 #include "geometry/input_error.h"
+#include "geometry/tolerances.h"
 
 namespace clm {
 
@@ -37,11 +38,11 @@ Interval degrees_to_radians(const Rational& degrees) { return Interval(degrees) 
 
 namespace {
 
-/// Simplest t >= 0 with |2 atan(t) - theta| <= 1e-12, theta in [0, pi) given
+/// Simplest t >= 0 with |2 atan(t) - theta| <= kAngleSnapRadians, theta in [0, pi) given
 /// in degrees; 0 when the angle is within the tolerance of zero.
 Rational simplest_tan_half(const Rational& degrees) {
   const Interval theta = degrees_to_radians(degrees);
-  const Interval eps(Rational(1, 1000000000000LL));
+  const Interval eps(tolerance::kAngleSnapRadians);
   const Interval two(Rational(2));
   Rational lo = tan((theta - eps) / two).hi_rational();  // at least the true lower end
   const Interval upper = (theta + eps) / two;

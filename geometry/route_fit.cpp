@@ -1,6 +1,7 @@
 #include "geometry/route_fit.h"
 
 #include "geometry/internal/unit_vector_grid.h"
+#include "geometry/tolerances.h"
 
 #include <algorithm>
 #include <cmath>
@@ -433,7 +434,7 @@ RouteFit fit_route(const std::vector<Point2>& points, const Rational& w, const R
   }
   if (pts.size() < 2) throw InputError("route", "needs at least two distinct points (1 mm apart or more)");
   const Rational r_min_exact = w / 2;
-  const double r_min = to_double(r_min_exact) * (1 + 1e-12);
+  const double r_min = to_double(r_min_exact) * (1 + tolerance::kFitRadiusMargin);
   const double tolerance = to_double(tol);
 
   struct Candidate {

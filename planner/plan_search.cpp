@@ -1,5 +1,6 @@
 #include "planner/plan_search.h"
 
+#include "geometry/tolerances.h"
 #include "planner/clm_certified_planner.h"
 #include "planner/internal/cover_model.h"
 #include "planner/internal/route_search.h"
@@ -98,7 +99,7 @@ std::vector<approx::Route> comb_descent(const approx::CoverModel& model, const S
       }
       approx::Route r;
       const double value = score(trial, &r);
-      if (value < best - 1e-9) {
+      if (value < best - tolerance::kSearchScoreSlack) {
         best = value;
         pieces = trial;
         kept.push_back(std::move(r));
@@ -113,7 +114,7 @@ std::vector<approx::Route> comb_descent(const approx::CoverModel& model, const S
         trial[i] = option;
         approx::Route r;
         const double value = score(trial, &r);
-        if (value < best - 1e-9) {
+        if (value < best - tolerance::kSearchScoreSlack) {
           best = value;
           pieces = trial;
           kept.push_back(std::move(r));

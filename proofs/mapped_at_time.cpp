@@ -4,6 +4,7 @@
 #include "geometry/quadratic_root.h"
 #include "geometry/rotation.h"
 #include "geometry/swath.h"
+#include "geometry/tolerances.h"
 
 #include <algorithm>
 #include <array>
@@ -12,9 +13,6 @@
 namespace clm {
 
 namespace {
-
-/// Angle tolerance of the rational brackets of positions on arcs (radians).
-const Rational kBracketRadians(1, 1000000000000LL);
 
 Rational exact_length(const Vec2& v) { return *exact_sqrt(squared_length(v)); }
 
@@ -155,10 +153,10 @@ std::optional<Region> MappedAtTime::partial(const MovingLeg& m, const Rational& 
   if (below) {
     if (angle >= total.hi_rational()) return m.full;
     angle = std::min(angle, total.lo_rational());  // never past the true end
-  } else if (angle + kBracketRadians >= total.lo_rational()) {
+  } else if (angle + tolerance::kArcBracketRadians >= total.lo_rational()) {
     return m.full;
   }
-  const Rotation r = rotation_bracket(Interval(angle), below, kBracketRadians);
+  const Rotation r = rotation_bracket(Interval(angle), below, tolerance::kArcBracketRadians);
   const Vec2 radial = (arc.ccw ? r : r.inverse()).apply(arc.from - arc.center);
   const Point2 stop = arc.center + radial;
   if (stop == arc.from) return std::nullopt;

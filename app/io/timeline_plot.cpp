@@ -1,6 +1,7 @@
 #include "app/io/timeline_plot.h"
 
 #include "app/io/svg_writer.h"
+#include "geometry/tolerances.h"
 
 #include <algorithm>
 #include <cmath>
@@ -37,11 +38,11 @@ std::string timeline_plot_svg(const std::vector<TimelineEvent>& events, const st
   s += "<rect x=\"" + num(left) + "\" y=\"" + num(top) + "\" width=\"" + num(pw) + "\" height=\"" + num(ph) +
        "\" fill=\"none\" stroke=\"#000\"/>\n";
   const double a_step = tick_step(a_max, 5), t_step = tick_step(t_max, 8);
-  for (double a = 0; a <= a_max * (1 + 1e-9); a += a_step) {
+  for (double a = 0; a <= a_max * (1 + tolerance::kPlotTickSlack); a += a_step) {
     s += "<text x=\"" + num(left - 6) + "\" y=\"" + num(Y(a) + 4) + "\" font-size=\"11\" text-anchor=\"end\">" +
          svg_number(a, 0) + "</text>\n";
   }
-  for (double t = 0; t <= t_max * (1 + 1e-9); t += t_step) {
+  for (double t = 0; t <= t_max * (1 + tolerance::kPlotTickSlack); t += t_step) {
     s += "<text x=\"" + num(X(t)) + "\" y=\"" + num(top + ph + 16) + "\" font-size=\"11\" text-anchor=\"middle\">" +
          svg_number(t, 0) + "</text>\n";
   }

@@ -1,5 +1,7 @@
 #include "planner/internal/route_search.h"
 
+#include "geometry/tolerances.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -72,7 +74,7 @@ class SearchGeometry {
     const double lo = std::min(a, b), hi = std::max(a, b);
     for (const auto& piece : path_.pieces()) {
       if (!piece.arc || piece.s0 + piece.length < lo || piece.s0 > hi) continue;
-      if (piece.radius - piece.sign * offset < f_ / 2 - 1e-9) return false;
+      if (piece.radius - piece.sign * offset < f_ / 2 - tolerance::kSearchScoreSlack) return false;
     }
     return true;
   }
@@ -264,15 +266,15 @@ class Search {
     for (const double c : factors) positions.push_back(geometry_.chord_position(s, c * f * (1 - kChordMargin)));
     const double reach = positions.front();
     for (const double j : junctions_) {
-      if (j > s + 1e-6 && j < reach - 1e-6) positions.push_back(j);
+      if (j > s + tolerance::kSearchPositionMeters && j < reach - tolerance::kSearchPositionMeters) positions.push_back(j);
     }
-    if (end_cover_ > s + 1e-6 && end_cover_ <= reach) positions.push_back(end_cover_);
+    if (end_cover_ > s + tolerance::kSearchPositionMeters && end_cover_ <= reach) positions.push_back(end_cover_);
     std::sort(positions.begin(), positions.end());
     positions.erase(std::unique(positions.begin(), positions.end(),
-                                [](double a, double b) { return std::abs(a - b) < 1e-6; }),
+                                [](double a, double b) { return std::abs(a - b) < tolerance::kSearchPositionMeters; }),
                     positions.end());
     for (const double next : positions) {
-      if (next <= s + 1e-6) continue;
+      if (next <= s + tolerance::kSearchPositionMeters) continue;
       if (!geometry_.offset_allowed(s, next, offsets_[at])) continue;
       for (std::size_t to = 0; to < offsets_.size(); ++to) {
         if (to == at) continue;
@@ -346,7 +348,7 @@ class Search {
       }
     }
     for (const auto& [k, d] : child.covered) marks_[k] = 0;
-    child.terminal = next >= end_cover_ - 1e-6;
+    child.terminal = next >= end_cover_ - tolerance::kSearchPositionMeters;
     if (options_.objective == SearchObjective::least_speed) {
       // The lower bound decides once the UAV runs late; before that, the
       // work still to do at full efficiency (f per metre) ranks prefixes.
@@ -432,10 +434,10 @@ std::vector<double> conformal_positions(const CoverModel& model, bool junctions)
     if (junctions && (pieces[i - 1].arc || pieces[i].arc)) breaks.push_back(pieces[i].s0);
   }
   std::vector<double> positions = {geometry.chord_position(0, f / 2 * (1 - kChordMargin))};
-  while (positions.back() < end_cover - 1e-6) {
+  while (positions.back() < end_cover - tolerance::kSearchPositionMeters) {
     double next = geometry.chord_position(positions.back(), f * (1 - kChordMargin));
     for (const double b : breaks) {
-      if (b > positions.back() + 1e-6 && b < next) next = b;
+      if (b > positions.back() + tolerance::kSearchPositionMeters && b < next) next = b;
     }
     positions.push_back(std::min(next, std::max(end_cover, positions.back() + 1e-3)));
   }

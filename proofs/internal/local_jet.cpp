@@ -1,6 +1,7 @@
 #include "proofs/internal/local_jet.h"
 
 #include "geometry/rotation.h"
+#include "geometry/tolerances.h"
 
 #include <algorithm>
 
@@ -10,10 +11,10 @@ namespace {
 
 Rational magnitude(const Interval& x) { return std::max(abs(x.lo_rational()), abs(x.hi_rational())); }
 
-/// A short rational within about 1e-12 (relative) of x: coefficients of the
+/// A short rational within kCoefficientRelativeSlack (relative) of x: coefficients of the
 /// bounding half-planes stay small, and the rounding goes into the bound.
 Rational short_rational_near(const Interval& x) {
-  const Rational slack = (magnitude(x) + 1) / Rational(1000000000000LL);
+  const Rational slack = (magnitude(x) + 1) * tolerance::kCoefficientRelativeSlack;
   return simplest_rational_between(x.lo_rational() - slack, x.hi_rational() + slack);
 }
 
@@ -207,7 +208,8 @@ HalfPlaneBracket bracket_nonnegative(const LocalJet& g, const Box& box) {
     const Interval off = min_of(box_off, (Interval(slack) + Interval(abs(v))) / norm);
     slack = std::min(slack, remainder_within(off));
   }
-  const Rational rounded = simplest_rational_between(slack, slack * Rational(1000001, 1000000) + Rational(1, 1000000000000LL));
+  const Rational rounded = simplest_rational_between(
+      slack, slack * (1 + tolerance::kSlackRoundingRelative) + tolerance::kCoefficientRelativeSlack);
   return {{a, b, c0 - rounded}, {a, b, c0 + rounded}};
 }
 
