@@ -33,11 +33,14 @@ std::string decimal(const Rational& q) {
 constexpr int kRepairRounds = 3;
 Rational repair_margin(const Scenario& scenario) { return scenario.f / 50; }
 
+/// Whether a candidate's gaps are repaired before it is judged.
+enum class GapRepair { off, on };
+
 /// The exact spatial verdict of a plan, after up to kRepairRounds repairs
-/// of the gaps it finds (each repair re-verified from scratch).
-SpatialResult verify_with_repairs(const Scenario& scenario, const Corridor& corridor, Plan& plan, bool repair) {
+/// of the gaps it finds (each repair re-verified from scratch) when asked.
+SpatialResult verify_with_repairs(const Scenario& scenario, const Corridor& corridor, Plan& plan, GapRepair repair) {
   SpatialResult spatial = verify_spatial(corridor, plan, scenario.f);
-  for (int round = 0; repair && round < kRepairRounds && spatial.gap_free == Certainty::no; ++round) {
+  for (int round = 0; repair == GapRepair::on && round < kRepairRounds && spatial.gap_free == Certainty::no; ++round) {
     std::vector<Point2> witnesses;
     for (const auto& gap : spatial.gaps) witnesses.push_back(gap.witness);
     Plan repaired = extend_traversals_toward(plan, scenario.f, witnesses, repair_margin(scenario));
@@ -56,7 +59,7 @@ struct SpeedVerdict {
 };
 
 SpeedVerdict certify_speed(const Scenario& scenario, const Corridor& corridor, Plan& plan, double estimate,
-                           const CertifiedPlanningOptions& options, bool repair) {
+                           const CertifiedPlanningOptions& options, GapRepair repair) {
   SpeedVerdict out;
   const SpatialResult spatial = verify_with_repairs(scenario, corridor, plan, repair);
   if (spatial.gap_free != Certainty::yes) {
@@ -84,7 +87,7 @@ struct CoverageVerdict {
 };
 
 CoverageVerdict certify_coverage(const Scenario& scenario, const Corridor& corridor, Plan& plan,
-                                 const CertifiedPlanningOptions& options, bool repair) {
+                                 const CertifiedPlanningOptions& options, GapRepair repair) {
   CoverageVerdict out;
   const SpatialResult spatial = verify_with_repairs(scenario, corridor, plan, repair);
   if (spatial.gap_free == Certainty::undecided) {
@@ -127,7 +130,7 @@ Plan LeastSpeedPlanner::plan(const Scenario& scenario) const {
   Plan base = ClmCertifiedPlanner().plan(scenario);
   const PlanCandidate* base_candidate = find_origin(search, "clm-certified");
   const SpeedVerdict base_verdict =
-      certify_speed(scenario, corridor, base, base_candidate ? base_candidate->estimated_speed : 0, options_, false);
+      certify_speed(scenario, corridor, base, base_candidate ? base_candidate->estimated_speed : 0, options_, GapRepair::off);
 
   std::optional<Plan> best;
   SpeedVerdict best_verdict;
@@ -142,7 +145,7 @@ Plan LeastSpeedPlanner::plan(const Scenario& scenario) const {
     if (verified == options_.max_candidates) break;
     ++verified;
     Plan plan = c.plan;
-    SpeedVerdict v = certify_speed(scenario, corridor, plan, c.estimated_speed, options_, true);
+    SpeedVerdict v = certify_speed(scenario, corridor, plan, c.estimated_speed, options_, GapRepair::on);
     if (!v.complete_at) {
       rejected += (rejected.empty() ? "" : "; ") + std::string("candidate ") + std::to_string(verified) + ": " + v.reason;
       continue;
@@ -187,7 +190,7 @@ Plan MaxCoveragePlanner::plan(const Scenario& scenario) const {
   const Corridor corridor(scenario.path, scenario.w);
   const PlanSearchResult search = max_coverage_candidates(scenario);
   Plan base = ClmCertifiedPlanner().plan(scenario);
-  const CoverageVerdict base_verdict = certify_coverage(scenario, corridor, base, options_, false);
+  const CoverageVerdict base_verdict = certify_coverage(scenario, corridor, base, options_, GapRepair::off);
 
   std::optional<Plan> best;
   CoverageVerdict best_verdict;
@@ -202,7 +205,7 @@ Plan MaxCoveragePlanner::plan(const Scenario& scenario) const {
     ++verified;
     Plan plan = c.plan;
     // No gap repair: a coverage plan leaves out on purpose what it cannot map in time.
-    CoverageVerdict v = certify_coverage(scenario, corridor, plan, options_, false);
+    CoverageVerdict v = certify_coverage(scenario, corridor, plan, options_, GapRepair::off);
     if (!v.percent) {
       rejected += (rejected.empty() ? "" : "; ") + std::string("candidate ") + std::to_string(verified) + ": " + v.reason;
       continue;

@@ -139,8 +139,9 @@ Region MappedAtTime::start_square_within(const Box& box) const {
   return start_squares_.intersected(box_region(box));
 }
 
-std::optional<Region> MappedAtTime::partial(const MovingLeg& m, const Rational& q, bool below) const {
+std::optional<Region> MappedAtTime::partial(const MovingLeg& m, const Rational& q, Bracket side) const {
   if (q <= 0) return std::nullopt;
+  const bool below = side == Bracket::inside;  // stop behind the true point
   if (const auto* line = std::get_if<LineLeg>(&m.leg)) {
     const Rational length = exact_length(line->to - line->from);
     if (q >= length) return m.full;
@@ -163,16 +164,17 @@ std::optional<Region> MappedAtTime::partial(const MovingLeg& m, const Rational& 
   return arc_swath(arc.center, arc.from, stop, arc.ccw, f_);
 }
 
-std::optional<Region> MappedAtTime::flown_by(const MovingLeg& m, const Rational& t, bool below) const {
+std::optional<Region> MappedAtTime::flown_by(const MovingLeg& m, const Rational& t, Bracket side) const {
   // Distance flown on this leg by t: at least v (t - start.hi), at most v (t - start.lo).
-  return partial(m, v_ * (t - (below ? m.start.hi_rational() : m.start.lo_rational())), below);
+  const Rational start = side == Bracket::inside ? m.start.hi_rational() : m.start.lo_rational();
+  return partial(m, v_ * (t - start), side);
 }
 
 Region MappedAtTime::at_most(const Rational& t, const Box& box) const {
   std::vector<Region> parts = {start_squares_};
   for (const auto& m : legs_) {
     if (!m.box.overlaps(box)) continue;
-    if (auto swath = flown_by(m, t, true)) parts.push_back(std::move(*swath));
+    if (auto swath = flown_by(m, t, Bracket::inside)) parts.push_back(std::move(*swath));
   }
   return Region::join_all(parts);
 }
@@ -181,7 +183,7 @@ Region MappedAtTime::containing(const Rational& t, const Box& box) const {
   std::vector<Region> parts = {start_squares_};
   for (const auto& m : legs_) {
     if (!m.box.overlaps(box)) continue;
-    if (auto swath = flown_by(m, t, false)) parts.push_back(std::move(*swath));
+    if (auto swath = flown_by(m, t, Bracket::containing)) parts.push_back(std::move(*swath));
   }
   return Region::join_all(parts);
 }

@@ -57,14 +57,16 @@ class MappedAtTime {
   const Region& start_square() const { return start_squares_; }
   /// Their part in the box (no CGAL work when the box is far from them).
   Region start_square_within(const Box& box) const;
-  /// The part of a leg's swath flown by time t: inside the true one (below)
-  /// or containing it; nothing when the leg has not started.
-  std::optional<Region> flown_by(const MovingLeg& leg, const Rational& t, bool below) const;
+  /// Which side of the true, transcendental region a bracket lies on.
+  enum class Bracket { inside, containing };
+  /// The part of a leg's swath flown by time t: inside the true one or
+  /// containing it; nothing when the leg has not started.
+  std::optional<Region> flown_by(const MovingLeg& leg, const Rational& t, Bracket side) const;
 
  private:
   /// The swath of leg i flown for a distance q (clipped), stopping at a
-  /// rational point behind (below) or ahead of the true one.
-  std::optional<Region> partial(const MovingLeg& leg, const Rational& q, bool below) const;
+  /// rational point behind (inside) or ahead of the true one.
+  std::optional<Region> partial(const MovingLeg& leg, const Rational& q, Bracket side) const;
   /// Calls visit(x, y) for the grid squares around the box; false (and no
   /// call) for a box too far out or too large to grid.
   template <class Visit>

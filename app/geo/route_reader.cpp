@@ -14,7 +14,11 @@ namespace clm::geo {
 
 namespace {
 
-Rational coordinate(const std::string& text, const std::string& field, bool latitude) {
+/// Which coordinate a number is: its range and its name in errors.
+enum class Axis { latitude, longitude };
+
+Rational coordinate(const std::string& text, const std::string& field, Axis axis) {
+  const bool latitude = axis == Axis::latitude;
   Rational v;
   try {
     v = parse_rational_text(text, field);
@@ -64,8 +68,8 @@ void read_line_string(const JsonValue& geometry, const std::string& field, Route
     if (position.kind != JsonValue::Kind::array || position.items.size() < 2 || position.items.size() > 3) {
       throw InputError(pfield, "must be a position [longitude, latitude] or [longitude, latitude, altitude]");
     }
-    const Rational lon = coordinate(json_text(position.items[0], pfield + "[0]"), pfield + "[0] (longitude)", false);
-    const Rational lat = coordinate(json_text(position.items[1], pfield + "[1]"), pfield + "[1] (latitude)", true);
+    const Rational lon = coordinate(json_text(position.items[0], pfield + "[0]"), pfield + "[0] (longitude)", Axis::longitude);
+    const Rational lat = coordinate(json_text(position.items[1], pfield + "[1]"), pfield + "[1] (latitude)", Axis::latitude);
     if (position.items.size() == 3) json_text(position.items[2], pfield + "[2]");
     route.points.push_back({lat, lon});
   }
@@ -133,7 +137,7 @@ void read_gpx_point(const pugi::xml_node& point, const std::string& field, Route
   const auto lat = point.attribute("lat"), lon = point.attribute("lon");
   if (!lat) throw InputError(field + ".lat", "missing attribute");
   if (!lon) throw InputError(field + ".lon", "missing attribute");
-  route.points.push_back({coordinate(lat.value(), field + ".lat", true), coordinate(lon.value(), field + ".lon", false)});
+  route.points.push_back({coordinate(lat.value(), field + ".lat", Axis::latitude), coordinate(lon.value(), field + ".lon", Axis::longitude)});
 }
 
 Route read_gpx(const pugi::xml_node& gpx, const std::string& source) {
@@ -202,8 +206,8 @@ Route read_kml(const pugi::xml_node& kml, const std::string& source) {
     std::stringstream split(tuple);
     for (std::string part; std::getline(split, part, ',');) parts.push_back(part);
     if (parts.size() < 2 || parts.size() > 3) throw InputError(field, "'" + tuple.substr(0, 60) + "' is not lon,lat[,alt]");
-    const Rational lon = coordinate(parts[0], field + " (longitude)", false);
-    const Rational lat = coordinate(parts[1], field + " (latitude)", true);
+    const Rational lon = coordinate(parts[0], field + " (longitude)", Axis::longitude);
+    const Rational lat = coordinate(parts[1], field + " (latitude)", Axis::latitude);
     route.points.push_back({lat, lon});
   }
   return route;

@@ -115,8 +115,8 @@ std::pair<Region, Region> CellEvaluator::timely_brackets(std::size_t piece, cons
       inside.push_back(m.full.intersected(clip_box(near.next(), inner)));
       outside.push_back(m.full.intersected(clip_box(near.next(), outer)));
     } else {
-      if (auto flown = mapped_.flown_by(m, t_a, true)) inside.push_back(std::move(*flown));
-      if (auto flown = mapped_.flown_by(m, t_b, false)) outside.push_back(std::move(*flown));
+      if (auto flown = mapped_.flown_by(m, t_a, MappedAtTime::Bracket::inside)) inside.push_back(std::move(*flown));
+      if (auto flown = mapped_.flown_by(m, t_b, MappedAtTime::Bracket::containing)) outside.push_back(std::move(*flown));
     }
   }
   return {Region::join_all(inside), Region::join_all(outside)};
