@@ -181,6 +181,7 @@ add_library(clm_io
   app/io/render.cpp
   app/io/scenario_reader.cpp
   app/io/report_json.cpp
+  app/io/status_text.cpp
 )
 target_include_directories(clm_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(clm_io PUBLIC clm_proofs nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:clm_warnings>)

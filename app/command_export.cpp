@@ -10,6 +10,7 @@
 #include "app/io/plan_io.h"
 #include "app/io/report_json.h"
 #include "app/io/scenario_reader.h"
+#include "app/io/status_text.h"
 #include "geometry/input_error.h"
 #include "geometry/rotation.h"
 #include "planner/planner.h"
@@ -74,7 +75,6 @@ std::filesystem::path uav_file(const std::filesystem::path& file, std::size_t j,
   return file.parent_path() / (file.stem().string() + "-uav" + std::to_string(j) + file.extension().string());
 }
 
-const char* certainty_text(Certainty c) { return c == Certainty::yes ? "yes" : (c == Certainty::no ? "no" : "undecided"); }
 
 }  // namespace
 
@@ -235,10 +235,10 @@ int run_export(const std::vector<std::string>& args, std::ostream& out) {
         << first.plan_spatial.gap_area.text(6) << ", mission gaps " << first.spatial.gap_area.text(6) << ")\n";
     if (attempts.size() > 1 || chosen.margin > 0) {
       out << "margin: planned for f - " << to_exact_string(2 * chosen.margin) << " m (tried";
-      for (const auto& a : attempts) out << " " << to_exact_string(a.margin) << ": gap-free " << certainty_text(a.spatial.gap_free) << ";";
+      for (const auto& a : attempts) out << " " << to_exact_string(a.margin) << ": gap-free " << certainty_name(a.spatial.gap_free) << ";";
       out << ")\n";
     }
-    out << (uavs > 1 ? "missions" : "mission") << " read back and verified: gap-free " << certainty_text(chosen.spatial.gap_free)
+    out << (uavs > 1 ? "missions" : "mission") << " read back and verified: gap-free " << certainty_name(chosen.spatial.gap_free)
         << ", uncovered area in " << chosen.spatial.gap_area.text(6) << " m^2"
         << (chosen.spatial.reason.empty() ? "" : " (" + chosen.spatial.reason + ")") << "\n";
   }

@@ -3,6 +3,7 @@
 #include "app/io/number_text.h"
 #include "app/io/plan_io.h"
 #include "app/io/report_json.h"
+#include "app/io/status_text.h"
 #include "geometry/input_error.h"
 #include "planner/planner.h"
 #include "proofs/min_separation.h"
@@ -59,12 +60,12 @@ int run_min_uavs(const std::vector<std::string>& args, std::ostream& out) {
         TeamPlan team = make_planner(name)->plan_team(scenario);
         const SpatialResult spatial = verify_spatial(corridor, team, scenario.f);
         if (spatial.gap_free != Certainty::yes) {
-          a.status = spatial.gap_free == Certainty::no ? "gaps" : "undecided";
+          a.status = spatial.gap_free == Certainty::no ? "gaps" : kUndecided;
         } else {
           TemporalOptions options;
           options.status_only = true;
           const TemporalResult r = verify_temporal(corridor, team, scenario, spatial, options);
-          a.status = r.status == TemporalStatus::complete ? "complete" : (r.status == TemporalStatus::failed ? "failed" : "undecided");
+          a.status = status_name(r.status);
         }
         last = team;
         if (a.status == "complete") found = std::move(team);

@@ -3,6 +3,7 @@
 #include "app/io/plan_io.h"
 #include "app/io/report_json.h"
 #include "app/io/scenario_reader.h"
+#include "app/io/status_text.h"
 #include "planner/planner.h"
 #include "planner/timeline.h"
 #include "proofs/plan_bounds.h"
@@ -10,10 +11,6 @@
 namespace clm::app {
 
 namespace {
-
-const char* certainty_text(Certainty c) {
-  return c == Certainty::yes ? "holds" : (c == Certainty::no ? "fails" : "undecided");
-}
 
 void print_plan_text(const Scenario& scenario, const TeamBounds& team, std::ostream& out) {
   const PlanBounds& b = team.total;
@@ -29,7 +26,7 @@ void print_plan_text(const Scenario& scenario, const TeamBounds& team, std::ostr
   out << "  lower bound (w/f) d in " << b.lower_bound.text() << "\n";
   out << "  ratio           in " << b.ratio.text() << "\n";
   out << "  hover time      in " << b.wait_time.text() << " s\n";
-  out << "Theorem 2 (ratio <= 2): " << certainty_text(b.ratio_at_most_two) << "\n";
+  out << "Theorem 2 (ratio <= 2): " << verdict_name(b.ratio_at_most_two) << "\n";
 }
 
 /// What a searching planner certified (least-speed, max-coverage).

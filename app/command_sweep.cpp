@@ -9,6 +9,7 @@
 #include "app/io/sweep_plot.h"
 #include "app/io/report_json.h"
 #include "app/io/scenario_reader.h"
+#include "app/io/status_text.h"
 #include "geometry/input_error.h"
 #include "proofs/certified_planners.h"
 #include "proofs/temporal_verifier.h"
@@ -62,7 +63,7 @@ nlohmann::json run_task(const Task& task, const ScenarioOverrides& overrides, co
   const Corridor corridor(scenario.path, scenario.w);
   const SpatialResult spatial = verify_spatial(corridor, plan, scenario.f);
   const TemporalResult t = verify_temporal(corridor, plan, scenario, spatial, options);
-  const char* status = t.status == TemporalStatus::complete ? "complete" : (t.status == TemporalStatus::failed ? "failed" : "undecided");
+  const char* status = status_name(t.status);
   return {{"index", task.index},
           {"scenario", scenario.name},
           {"planner", plan.planner},

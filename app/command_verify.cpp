@@ -4,6 +4,7 @@
 #include "app/io/plan_io.h"
 #include "app/io/report_json.h"
 #include "app/io/scenario_reader.h"
+#include "app/io/status_text.h"
 #include "planner/planner.h"
 #include "proofs/area_lemma.h"
 #include "proofs/plan_bounds.h"
@@ -20,7 +21,7 @@ namespace {
 void print_temporal_text(const TemporalResult& r, std::ostream& out) {
   out << "temporal: " << status_name(r.status) << ", coverage in " << r.coverage_percent.text(9) << " %, late area in "
       << r.late_area.text(9) << " m^2, never in " << r.never_area.text(9) << " m^2, timely: "
-      << (r.timely == Certainty::yes ? "yes" : (r.timely == Certainty::no ? "no" : "undecided")) << "\n";
+      << certainty_name(r.timely) << "\n";
   if (r.first_failure) {
     out << "  first failure at t in " << r.first_failure->time.text(9) << " s, point (" << to_exact_string(r.first_failure->witness.x)
         << ", " << to_exact_string(r.first_failure->witness.y) << ")\n";

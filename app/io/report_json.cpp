@@ -31,7 +31,7 @@ nlohmann::json path_report_json(const Path& path) {
 }
 
 nlohmann::json certainty_json(Certainty c) {
-  if (c == Certainty::undecided) return "undecided";
+  if (c == Certainty::undecided) return kUndecided;
   return c == Certainty::yes;
 }
 
@@ -97,10 +97,6 @@ nlohmann::json timeline_json(const Plan& plan, const UavTimeline& uav, const Dea
             {"t_end", interval_json(deadline.t_end)},
             {"junctions", junctions},
             {"traversals", traversals}}}};
-}
-
-const char* status_name(TemporalStatus s) {
-  return s == TemporalStatus::complete ? "complete" : (s == TemporalStatus::failed ? "failed" : "undecided");
 }
 
 nlohmann::json corridor_json(const AreaLemmaResult& lemma) {

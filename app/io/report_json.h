@@ -1,6 +1,7 @@
 #pragma once
 /// \file Report values as JSON: enclosures and exact numbers.
 
+#include "app/io/status_text.h"
 #include "geometry/interval.h"
 #include "geometry/path.h"
 #include "planner/timeline.h"
@@ -36,8 +37,6 @@ nlohmann::json timeline_json(const Plan& plan, const UavTimeline& uav, const Dea
 /// A team's timelines: a team of one exactly as timeline_json; K > 1 with
 /// "uavs": [each UAV's "legs", "end_time", "hover_time"].
 nlohmann::json team_timeline_json(const TeamPlan& team, const Scenario& scenario);
-/// "complete", "failed" or "undecided".
-const char* status_name(TemporalStatus s);
 /// The report's parts.
 nlohmann::json corridor_json(const AreaLemmaResult& lemma);
 nlohmann::json spatial_json(const SpatialResult& r);
