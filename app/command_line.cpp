@@ -26,7 +26,7 @@ void CommandLine::add_flag(const std::string& name, const std::string& help) {
 }
 
 void CommandLine::add_scenario_overrides() {
-  for (const std::string field : {"name", "w", "f", "v_gv", "v_uav", "d_map", "horizon", "planner", "start_side", "uavs"}) {
+  for (const std::string& field : scenario_override_fields()) {
     add_option(override_flag(field).substr(2), "override the scenario's " + field);
     override_fields_.push_back(field);
   }

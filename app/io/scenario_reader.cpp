@@ -65,6 +65,11 @@ std::string field_name(FieldSource& source, const std::string& name) {
 
 }  // namespace
 
+const std::vector<std::string>& scenario_override_fields() {
+  static const std::vector<std::string> fields = {"name", "w", "f", "v_gv", "v_uav", "d_map", "horizon", "planner", "start_side", "uavs"};
+  return fields;
+}
+
 std::string override_flag(const std::string& field) {
   std::string flag = "--" + field;
   for (auto& c : flag) {
@@ -125,9 +130,9 @@ Scenario read_scenario(const JsonValue& value, const ScenarioOverrides& override
   if (const JsonValue* g = reader.optional("geo")) read_geo(*g, reader.field_of("geo"));
   const JsonValue& path_json = reader.required("path");
   reader.reject_unknown();
+  const auto& known = scenario_override_fields();
   for (const auto& [field, text] : overrides) {
-    static const std::set<std::string> known = {"name", "w", "f", "v_gv", "v_uav", "d_map", "horizon", "planner", "start_side", "uavs"};
-    if (!known.count(field)) throw InputError(override_flag(field), "not a scenario field");
+    if (std::find(known.begin(), known.end(), field) == known.end()) throw InputError(override_flag(field), "not a scenario field");
   }
   Path path = read_path(path_json, "path", w);
   return Scenario{name, std::move(path), w, f, v_gv, v_uav, d_map, horizon, planner, side, uavs};
