@@ -15,7 +15,9 @@ namespace {
 /// wider than kSeparationTolerance.
 constexpr std::size_t kMostBoxes = 200000;
 
-struct Box2 {
+/// Where a UAV may be over a time interval: certified enclosures of its
+/// coordinates (not an exact Box: its ends are transcendental).
+struct PositionEnclosure {
   Interval x, y;
 };
 
@@ -71,7 +73,7 @@ Interval clamp(const Interval& q, const Interval& hi) {
 }
 
 /// Where the motion is for times in `t` (clamped to its window).
-Box2 position(const Motion& m, const Interval& t, const Rational& v) {
+PositionEnclosure position(const Motion& m, const Interval& t, const Rational& v) {
   if (m.kind == Motion::Kind::still) return {Interval(m.from.x), Interval(m.from.y)};
   const Interval q = clamp(Interval(v) * (t - m.start), m.length);
   if (m.kind == Motion::Kind::line) {
@@ -106,18 +108,18 @@ Active active(const std::vector<Motion>& motions, const Rational& a, const Ratio
   return out;
 }
 
-Box2 position_over(const Active& act, const Interval& t, const Rational& v) {
+PositionEnclosure position_over(const Active& act, const Interval& t, const Rational& v) {
   if (act.may.empty()) throw std::logic_error("min_separation: no motion at t = " + t.text());
-  Box2 box = position(*act.may.front(), t, v);
+  PositionEnclosure box = position(*act.may.front(), t, v);
   for (std::size_t i = 1; i < act.may.size(); ++i) {
-    const Box2 p = position(*act.may[i], t, v);
+    const PositionEnclosure p = position(*act.may[i], t, v);
     box = {hull(box.x, p.x), hull(box.y, p.y)};
   }
   return box;
 }
 
 /// Bounds of the squared distance between points of two boxes.
-std::pair<Rational, Rational> squared_distance_bounds(const Box2& a, const Box2& b) {
+std::pair<Rational, Rational> squared_distance_bounds(const PositionEnclosure& a, const PositionEnclosure& b) {
   const auto axis = [](const Interval& p, const Interval& q) {
     const Rational gap = std::max({Rational(0), Rational(q.lo_rational() - p.hi_rational()), Rational(p.lo_rational() - q.hi_rational())});
     const Rational reach = std::max(abs(q.hi_rational() - p.lo_rational()), abs(p.hi_rational() - q.lo_rational()));
@@ -155,7 +157,7 @@ BoxBounds bound_box(const std::vector<Motion>& mj, const std::vector<Motion>& mk
   if (aj.only == nullptr || ak.only == nullptr) return out;
   // Both on one motion all box long: r(m) = p_j - p_k, r'(m), g = |r|^2.
   const Motion &j = *aj.only, &k = *ak.only;
-  const Box2 p = position(j, Interval(m), v), q = position(k, Interval(m), v);
+  const PositionEnclosure p = position(j, Interval(m), v), q = position(k, Interval(m), v);
   const Interval rx = p.x - q.x, ry = p.y - q.y;
   const auto [vjx, vjy] = velocity(j, m, v);
   const auto [vkx, vky] = velocity(k, m, v);
