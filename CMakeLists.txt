@@ -3,7 +3,8 @@ project(clm VERSION 0.1.0 LANGUAGES CXX)
 
 # clm: exact planner and verifier for mapping ahead of a moving vehicle.
 # Layers, and the only direction their dependencies point:
-#   geometry -> planner -> proofs -> app
+#   geometry -> planner -> proofs -> app, and parallel (forked worker
+#   processes, no geometry) below proofs and app
 
 # Tests and benchmarks only when clm is the project being built, not when a
 # parent project pulls it in with add_subdirectory or FetchContent.
@@ -91,7 +92,7 @@ target_link_libraries(clm_geometry
   PUBLIC ${CLM_MPFI_LIBRARY} ${CLM_MPFR_LIBRARY} PkgConfig::GMP
   PRIVATE CGAL::CGAL $<BUILD_INTERFACE:clm_warnings>)
 # region.cpp is the only translation unit that includes CGAL. clm runs no
-# threads (parallel work goes to processes, proofs/worker_process.h), so CGAL's
+# threads (parallel work goes to processes, parallel/worker_process.h), so CGAL's
 # thread support goes: with it the lazy kernel pays a std::call_once, a futex
 # syscall here, for every exact value (a third of the verifier's time).
 set(CLM_REGION_DEFINITIONS CGAL_HAS_NO_THREADS)
@@ -123,6 +124,12 @@ function(clm_use_fast_allocator target)
   endif()
 endfunction()
 
+# --- parallel: forked worker processes that answer lines of text; knows no
+# geometry, so anything may link it (the verifier, the sweep command) ------
+add_library(clm_parallel parallel/worker_process.cpp)
+target_include_directories(clm_parallel PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/clm>)
+target_link_libraries(clm_parallel PRIVATE $<BUILD_INTERFACE:clm_warnings>)
+
 # --- planner: CLM and its variants, timelines -------------------------------
 add_library(clm_planner
   planner/plan.cpp
@@ -150,7 +157,6 @@ add_library(clm_proofs
   proofs/worst_case.cpp
   proofs/spatial_verifier.cpp
   proofs/mapped_at_time.cpp
-  proofs/worker_process.cpp
   proofs/internal/local_jet.cpp
   proofs/internal/timely_bounds.cpp
   proofs/internal/temporal_cell.cpp
@@ -165,7 +171,7 @@ add_library(clm_proofs
   proofs/speed_lower_bound.cpp
 )
 target_include_directories(clm_proofs PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(clm_proofs PUBLIC clm_planner PRIVATE $<BUILD_INTERFACE:clm_warnings>)
+target_link_libraries(clm_proofs PUBLIC clm_planner clm_parallel PRIVATE $<BUILD_INTERFACE:clm_warnings>)
 
 # --- app/io: JSON and text I/O, kept out of the exact core ------------------
 add_library(clm_io
@@ -219,11 +225,11 @@ add_executable(clm app/main.cpp)
 target_link_libraries(clm PRIVATE clm_app clm_warnings)
 clm_use_fast_allocator(clm)
 
-# --- the package: find_package(clm) gives clm::geometry, clm::planner,
-# clm::proofs, clm::io and clm::clm (all of them) ----------------------------
+# --- the package: find_package(clm) gives clm::parallel, clm::geometry,
+# clm::planner, clm::proofs, clm::io and clm::clm (all of them) -------------
 add_library(clm_all INTERFACE)
 target_link_libraries(clm_all INTERFACE clm_io)
-foreach(layer geometry planner proofs io)
+foreach(layer parallel geometry planner proofs io)
   set_target_properties(clm_${layer} PROPERTIES EXPORT_NAME ${layer})
   add_library(clm::${layer} ALIAS clm_${layer})
 endforeach()
@@ -232,9 +238,9 @@ add_library(clm::clm ALIAS clm_all)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS clm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(TARGETS clm_geometry clm_planner clm_proofs clm_io clm_all EXPORT clmTargets
+install(TARGETS clm_parallel clm_geometry clm_planner clm_proofs clm_io clm_all EXPORT clmTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY geometry planner proofs DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/clm
+install(DIRECTORY parallel geometry planner proofs DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/clm
   FILES_MATCHING PATTERN "*.h" PATTERN internal EXCLUDE)
 install(DIRECTORY app/io DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/clm/app FILES_MATCHING PATTERN "*.h")
 install(EXPORT clmTargets NAMESPACE clm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/clm)
@@ -308,7 +314,7 @@ if(CLM_BUILD_TESTS)
     tests/proofs/certified_planners_test.cpp
     tests/proofs/internal/local_jet_test.cpp
     tests/proofs/mapped_at_time_test.cpp
-    tests/proofs/worker_process_test.cpp
+    tests/parallel/worker_process_test.cpp
     tests/app/io/json_document_test.cpp
     tests/app/io/scenario_reader_test.cpp
     tests/app/bad_input_test.cpp

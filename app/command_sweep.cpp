@@ -11,9 +11,9 @@
 #include "app/io/scenario_reader.h"
 #include "app/io/status_text.h"
 #include "geometry/input_error.h"
+#include "parallel/worker_process.h"
 #include "proofs/certified_planners.h"
 #include "proofs/temporal_verifier.h"
-#include "proofs/worker_process.h"
 
 #include <algorithm>
 #include <fstream>

@@ -1,6 +1,6 @@
 #include "proofs/internal/parallel_narrowing.h"
 
-#include "proofs/worker_process.h"
+#include "parallel/worker_process.h"
 
 #include <algorithm>
 #include <cmath>

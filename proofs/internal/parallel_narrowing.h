@@ -1,6 +1,6 @@
 #pragma once
 /// \file Narrowing the late-area enclosure in worker processes, once a
-/// failure is certain (proofs/worker_process.h).
+/// failure is certain (parallel/worker_process.h).
 
 #include "proofs/internal/cell_refinement.h"
 

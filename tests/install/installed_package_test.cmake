@@ -13,7 +13,7 @@ function(run)
 endfunction()
 
 run(${CMAKE_COMMAND} --install ${CLM_BUILD_DIR} --prefix ${prefix})
-foreach(file include/clm/proofs/verify_report.h include/clm/geometry/path.h lib/cmake/clm/clmConfig.cmake bin/clm)
+foreach(file include/clm/proofs/verify_report.h include/clm/geometry/path.h include/clm/parallel/worker_process.h lib/cmake/clm/clmConfig.cmake bin/clm)
   if(NOT EXISTS ${prefix}/${file})
     message(FATAL_ERROR "cmake --install did not write ${file}")
   endif()

@@ -1,4 +1,4 @@
-#include "proofs/worker_process.h"
+#include "parallel/worker_process.h"
 
 #include <poll.h>
 #include <sys/socket.h>
