@@ -93,9 +93,12 @@ TEST(Issue15, NearlyHalfTurnArcVerifiesWithoutNaN) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out.find("NaN"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("null"), std::string::npos) << r.out;
-  // 1e300 is beyond the number rule.
+  // 1e300 is beyond the number rule: alone, and as the issue's input had it (after a line).
   EXPECT_TRUE(is_refused(verify_text("tan300.json", scenario_with_pieces(R"({"arc": {"radius": 200, "turn": "left", "tan_half": 1e300}})")),
                          {"path.pieces[0].arc.tan_half", kNumberRule}));
+  EXPECT_TRUE(is_refused(verify_text("line_tan300.json",
+                                     scenario_with_pieces(R"({"line": 100}, {"arc": {"radius": 200, "turn": "left", "tan_half": 1e300}})")),
+                         {"path.pieces[1].arc.tan_half", kNumberRule}));
 }
 
 TEST(Issue15, WorkThatWouldNeverEndIsRefusedBeforeItStarts) {
@@ -106,8 +109,12 @@ TEST(Issue15, WorkThatWouldNeverEndIsRefusedBeforeItStarts) {
     if (std::string(command) == "render") args.insert(args.end(), {"-o", (file.parent_path() / "never.svg").string()});
     EXPECT_TRUE(is_refused(test::run_clm(args), {"path", "--max-legs", "beyond the limit of 200000"})) << command;
   }
-  EXPECT_TRUE(is_refused(verify_text("big_radius.json", scenario_with_pieces(R"({"arc": {"radius": 1e30, "turn": "left", "tan_half": 1}})")),
-                         {"--max-legs"}));
+  const auto big_radius = test::write_temp_file("big_radius.json", scenario_with_pieces(R"({"arc": {"radius": 1e30, "turn": "left", "tan_half": 1}})"));
+  for (const char* command : {"plan", "verify", "render", "min-speed"}) {
+    std::vector<std::string> args = {command, big_radius.string()};
+    if (std::string(command) == "render") args.insert(args.end(), {"-o", (big_radius.parent_path() / "never.svg").string()});
+    EXPECT_TRUE(is_refused(test::run_clm(args), {"--max-legs"})) << command;
+  }
   EXPECT_LT(std::chrono::steady_clock::now() - started, std::chrono::seconds(20));
   EXPECT_TRUE(is_refused(test::run_clm({"min-speed", std::string(CLM_DATA_DIR) + "/straight.json", "--tol", "1e-300"}),
                          {"--tol", kNumberRule}));
@@ -155,8 +162,10 @@ TEST(Issue15, NearlyHalfTurnOnTheChordWorstCaseRuns) {
   // The issue's input itself, for every command it hung.
   const std::string issue = R"({"arc": {"radius": "399/2", "turn": "left", "tan_half": 1e300}})";
   const auto file = test::write_temp_file("chord_1e300.json", scenario_with_pieces(issue, R"("w": "145/2", "f": 17, "v_gv": 5, "v_uav": 25)"));
-  for (const char* command : {"plan", "verify", "min-speed"}) {
-    EXPECT_TRUE(is_refused(test::run_clm({command, file.string()}), {"path.pieces[0].arc.tan_half", kNumberRule})) << command;
+  for (const char* command : {"plan", "verify", "render", "min-speed"}) {
+    std::vector<std::string> args = {command, file.string()};
+    if (std::string(command) == "render") args.insert(args.end(), {"-o", (file.parent_path() / "never.svg").string()});
+    EXPECT_TRUE(is_refused(test::run_clm(args), {"path.pieces[0].arc.tan_half", kNumberRule})) << command;
   }
 }
 
