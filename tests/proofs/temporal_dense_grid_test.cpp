@@ -242,23 +242,23 @@ std::vector<GridCase> grid_cases() {
   return {
       // Issue 13's case: radius w/2 alternating, traversals lying over the
       // piece before theirs, transits centred on a later arc's centre.
-      {"issue13_alternating_25", [] { return alternating(4, 200, 25, "clm"); }, quarter, Rational(1, 100), 700},
-      {"issue13_alternating_18", [] { return alternating(4, 200, 18, "clm"); }, quarter, Rational(1, 100), 5000},
-      {"alternating20_clm_25", [] { return alternating(20, 200, 25, "clm"); }, half, Rational(1, 100), 700},
-      {"alternating8_radius300_22", [] { return alternating(8, 300, 22, "clm"); }, half, Rational(1, 50), 1000},
+      {"issue13_alternating_25", [] { return alternating(4, 200, 25, "clm"); }, quarter, Rational(1, 100), 700, nullptr},
+      {"issue13_alternating_18", [] { return alternating(4, 200, 18, "clm"); }, quarter, Rational(1, 100), 5000, nullptr},
+      {"alternating20_clm_25", [] { return alternating(20, 200, 25, "clm"); }, half, Rational(1, 100), 700, nullptr},
+      {"alternating8_radius300_22", [] { return alternating(8, 300, 22, "clm"); }, half, Rational(1, 50), 1000, nullptr},
       // Radius w/2: the inner edge is a point and inner transits have radius f/2.
-      {"r200_certified_25", [] { return from_data("r200.json", std::nullopt, "clm-certified"); }, half, Rational(1, 50), 10000},
-      {"r400_clm_25", [] { return from_data("r400.json", std::nullopt, "clm"); }, half, Rational(1, 10), 10000},
+      {"r200_certified_25", [] { return from_data("r200.json", std::nullopt, "clm-certified"); }, half, Rational(1, 50), 10000, nullptr},
+      {"r400_clm_25", [] { return from_data("r400.json", std::nullopt, "clm"); }, half, Rational(1, 10), 10000, nullptr},
       {"r400_horizon150_certified_28", [] { return from_data("r400.json", Rational(28), "clm-certified", Rational(150)); }, half,
-       Rational(1, 50), 0},
-      {"spiral_certified_22", [] { return from_data("spiral.json", Rational(22), "clm-certified"); }, one, Rational(1, 10), 100},
+       Rational(1, 50), 0, nullptr},
+      {"spiral_certified_22", [] { return from_data("spiral.json", Rational(22), "clm-certified"); }, one, Rational(1, 10), 100, nullptr},
       {"worst_single_arc_chord", [] { return from_data("worst_single_arc_chord.json", std::nullopt, "clm"); }, Rational(1, 10),
-       Rational(1, 50), 1000},
+       Rational(1, 50), 1000, nullptr},
       {"worst_alternating_chord_certified", [] { return from_data("worst_alternating_chord.json", std::nullopt, "clm-certified"); },
-       Rational(1, 10), Rational(1, 50), 100},
+       Rational(1, 10), Rational(1, 50), 100, nullptr},
       // Teams: the union of the UAVs' footprints, each UAV on its own clock.
       {"r400_two_lanes_12", [] { return from_data("r400.json", Rational(12), "clm-certified", std::nullopt, 2); }, one,
-       Rational(1, 10), 1000},
+       Rational(1, 10), 1000, nullptr},
       {"r200_halves_of_a_plan_14",
        [] { return from_data("r200.json", Rational(14), "clm-certified", std::nullopt, 2); }, one, Rational(1, 10), 1000,
        halves_of_clm},
@@ -266,7 +266,7 @@ std::vector<GridCase> grid_cases() {
          Scenario sc = alternating(4, 200, 7, "clm-balanced");
          sc.uavs = 3;
          return sc;
-       }, quarter, Rational(1, 20), 100},
+       }, quarter, Rational(1, 20), 100, nullptr},
   };
 }
 
