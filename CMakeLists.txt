@@ -281,7 +281,7 @@ if(CLM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  add_executable(clm_tests
+  set(CLM_TEST_SOURCES
     tests/test_data.cpp
     tests/support/first_cover_oracle.cpp
     tests/support/grid_estimate.cpp
@@ -320,6 +320,17 @@ if(CLM_BUILD_TESTS)
     tests/app/hostile_input_test.cpp
     tests/properties/report_properties_test.cpp
   )
+  if(CLM_SANITIZE)
+    # Files whose every test CLM_SANITIZE_TEST_FILTER leaves out, and the
+    # oracles only they use: not compiled there.
+    list(REMOVE_ITEM CLM_TEST_SOURCES
+      tests/properties/report_properties_test.cpp
+      tests/proofs/failure_timeline_test.cpp
+      tests/proofs/temporal_dense_grid_test.cpp
+      tests/support/first_cover_oracle.cpp
+      tests/support/grid_estimate.cpp)
+  endif()
+  add_executable(clm_tests ${CLM_TEST_SOURCES})
   target_compile_definitions(clm_tests PRIVATE
     CLM_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     CLM_EXECUTABLE="$<TARGET_FILE:clm>")
