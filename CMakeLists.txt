@@ -39,8 +39,15 @@ if(CLM_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 if(CLM_SANITIZE)
+  # ccache (4.7) does not hash the ignorelist's contents, so after an edit of
+  # it would return objects built with the old list: its digest goes into the
+  # flags, and an edit reconfigures.
+  set(CLM_SANITIZER_IGNORELIST ${CMAKE_CURRENT_SOURCE_DIR}/tests/sanitizer_ignorelist.txt)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CLM_SANITIZER_IGNORELIST})
+  file(MD5 ${CLM_SANITIZER_IGNORELIST} CLM_SANITIZER_IGNORELIST_MD5)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-                      -fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/tests/sanitizer_ignorelist.txt)
+                      -fsanitize-ignorelist=${CLM_SANITIZER_IGNORELIST}
+                      -DCLM_SANITIZER_IGNORELIST_MD5=${CLM_SANITIZER_IGNORELIST_MD5})
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
