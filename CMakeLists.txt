@@ -15,10 +15,11 @@ option(CLM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehavio
 option(CLM_FUZZ "Build the libFuzzer targets and run each for CLM_FUZZ_SECONDS in the tests (clang; implies CLM_SANITIZE)" OFF)
 set(CLM_FUZZ_SECONDS 12 CACHE STRING "Seconds each fuzz target runs in the test suite")
 # Under the sanitizers: the suite without the tests of more than 5 s in the
-# release build, which repeat over many scenarios or speeds what the rest
-# runs once (README "Hostile input").
+# release build, and without those of more than 40 s instrumented (measured
+# from a clean clone, docs/hardening.md), which repeat over many scenarios,
+# speeds or searches what the rest runs once.
 set(CLM_SANITIZE_TEST_FILTER
-    "-ReportProperties*:Theorem3.*:FailureTimeline.*:TeamPlanners.LanesAreGapFreeOnEveryScenario:Team.TwoHalves*:Team.Swapping*:TimelineCommand.Json*:TemporalVerifier.Workers*:SweepCommand.WorkerProcesses*:TeamCommand.MinUavs*:TemporalVerifier.BruteForceOnACurvedPath*:Scenarios/TemporalDenseGrid.*"
+    "-ReportProperties*:Theorem3.*:FailureTimeline.*:TeamPlanners.LanesAreGapFreeOnEveryScenario:Team.TwoHalves*:Team.Swapping*:TimelineCommand.Json*:TemporalVerifier.Workers*:SweepCommand.WorkerProcesses*:TeamCommand.MinUavs*:TemporalVerifier.BruteForceOnACurvedPath*:Scenarios/TemporalDenseGrid.*:TemporalVerifier.StraightLeastSpeedMatchesTheClosedForm:TemporalVerifier.FarAheadIsCompleteAndGapsAreNeverComplete:TemporalVerifier.HorizonAtMostHalfAFootprintDefeatsEverySpeed:TemporalVerifier.BruteForceSamplesAgreeWithTheLateArea:TemporalVerifier.CoverageDoesNotDecreaseWithSpeed:PlannerHarness.EveryPlannerOnEveryScenario:MinSpeed.BracketEndsAreShortDecimalsWhenTheStartIsAThird:SweepPlot.*:TimelineCommand.CsvHasOneRowPerEventAndPlotIsWritten:TeamCommand.ATeamPlanFileRoundTrips:CertifiedPlanners.*:CertifiedPlannersTest.*"
     CACHE STRING "GoogleTest filter of the suite run under the sanitizers")
 
 set(CMAKE_CXX_STANDARD 20)
@@ -332,6 +333,7 @@ if(CLM_BUILD_TESTS)
     # oracles only they use: not compiled there.
     list(REMOVE_ITEM CLM_TEST_SOURCES
       tests/properties/report_properties_test.cpp
+      tests/app/sweep_plot_test.cpp
       tests/proofs/failure_timeline_test.cpp
       tests/proofs/temporal_dense_grid_test.cpp
       tests/support/first_cover_oracle.cpp
