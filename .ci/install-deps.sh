@@ -2,7 +2,8 @@
 # Installs the Debian 12 packages clm needs to build, test and benchmark
 # (clang and its runtimes for the sanitizer and libFuzzer build of the tests:
 # libclang-rt-14-dev holds AddressSanitizer, UBSan and libFuzzer's runtime,
-# which clang only recommends).
+# which clang only recommends; llvm gives the llvm-symbolizer on PATH that
+# the sanitizers' reports need for function names and lines).
 # Idempotent: packages already present are skipped, so a second run is quick.
 set -euo pipefail
 
@@ -16,7 +17,7 @@ packages=(
   libtcmalloc-minimal4
   pybind11-dev python3-dev python3-pytest
   slurm-wlm munge
-  clang libclang-rt-14-dev libfuzzer-14-dev
+  clang libclang-rt-14-dev libfuzzer-14-dev llvm
 )
 
 missing=()
