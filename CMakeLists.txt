@@ -17,9 +17,11 @@ set(CLM_FUZZ_SECONDS 12 CACHE STRING "Seconds each fuzz target runs in the test 
 # Under the sanitizers: the suite without the tests of more than 5 s in the
 # release build, and without those of more than 40 s instrumented (measured
 # from a clean clone, docs/hardening.md), which repeat over many scenarios,
-# speeds or searches what the rest runs once.
+# speeds or searches what the rest runs once; the two nearly-half-turn
+# verifications (54 s of CPU in the release build) run instrumented as fuzz
+# seeds, spatially.
 set(CLM_SANITIZE_TEST_FILTER
-    "-ReportProperties*:Theorem3.*:FailureTimeline.*:TeamPlanners.LanesAreGapFreeOnEveryScenario:Team.TwoHalves*:Team.Swapping*:TimelineCommand.Json*:TemporalVerifier.Workers*:SweepCommand.WorkerProcesses*:TeamCommand.MinUavs*:TemporalVerifier.BruteForceOnACurvedPath*:Scenarios/TemporalDenseGrid.*:TemporalVerifier.StraightLeastSpeedMatchesTheClosedForm:TemporalVerifier.FarAheadIsCompleteAndGapsAreNeverComplete:TemporalVerifier.HorizonAtMostHalfAFootprintDefeatsEverySpeed:TemporalVerifier.BruteForceSamplesAgreeWithTheLateArea:TemporalVerifier.CoverageDoesNotDecreaseWithSpeed:PlannerHarness.EveryPlannerOnEveryScenario:MinSpeed.BracketEndsAreShortDecimalsWhenTheStartIsAThird:SweepPlot.*:TimelineCommand.CsvHasOneRowPerEventAndPlotIsWritten:TeamCommand.ATeamPlanFileRoundTrips:CertifiedPlanners.*:CertifiedPlannersTest.*"
+    "-ReportProperties*:Theorem3.*:FailureTimeline.*:TeamPlanners.LanesAreGapFreeOnEveryScenario:Team.TwoHalves*:Team.Swapping*:TimelineCommand.Json*:TemporalVerifier.Workers*:SweepCommand.WorkerProcesses*:TeamCommand.MinUavs*:TemporalVerifier.BruteForceOnACurvedPath*:Scenarios/TemporalDenseGrid.*:TemporalVerifier.StraightLeastSpeedMatchesTheClosedForm:TemporalVerifier.FarAheadIsCompleteAndGapsAreNeverComplete:TemporalVerifier.HorizonAtMostHalfAFootprintDefeatsEverySpeed:TemporalVerifier.BruteForceSamplesAgreeWithTheLateArea:TemporalVerifier.CoverageDoesNotDecreaseWithSpeed:PlannerHarness.EveryPlannerOnEveryScenario:MinSpeed.BracketEndsAreShortDecimalsWhenTheStartIsAThird:SweepPlot.*:TimelineCommand.CsvHasOneRowPerEventAndPlotIsWritten:TeamCommand.ATeamPlanFileRoundTrips:CertifiedPlanners.*:CertifiedPlannersTest.*:Issue15.NearlyHalfTurn*"
     CACHE STRING "GoogleTest filter of the suite run under the sanitizers")
 
 set(CMAKE_CXX_STANDARD 20)
