@@ -16,10 +16,13 @@ option(CLM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehavio
 option(CLM_FUZZ "Build the libFuzzer targets and run each for CLM_FUZZ_SECONDS in the tests (clang; implies CLM_SANITIZE)" OFF)
 set(CLM_FUZZ_SECONDS 12 CACHE STRING "Seconds each fuzz target runs in the test suite")
 # Under the sanitizers: the suite without the tests of more than 5 s in the
-# release build, which repeat over many scenarios or speeds what the rest
-# runs once (README "Hostile input").
+# release build, and without those of more than 40 s instrumented (measured
+# from a clean clone, docs/hardening.md), which repeat over many scenarios,
+# speeds or searches what the rest runs once; the two nearly-half-turn
+# verifications (54 s of CPU in the release build) run instrumented as fuzz
+# seeds, spatially.
 set(CLM_SANITIZE_TEST_FILTER
-    "-ReportProperties*:Theorem3.*:FailureTimeline.*:TeamPlanners.LanesAreGapFreeOnEveryScenario:Team.TwoHalves*:Team.Swapping*:TimelineCommand.Json*:TemporalVerifier.Workers*:SweepCommand.WorkerProcesses*:TeamCommand.MinUavs*:TemporalVerifier.BruteForceOnACurvedPath*:Scenarios/TemporalDenseGrid.*"
+    "-ReportProperties*:Theorem3.*:FailureTimeline.*:TeamPlanners.LanesAreGapFreeOnEveryScenario:Team.TwoHalves*:Team.Swapping*:TimelineCommand.Json*:TemporalVerifier.Workers*:SweepCommand.WorkerProcesses*:TeamCommand.MinUavs*:TemporalVerifier.BruteForceOnACurvedPath*:Scenarios/TemporalDenseGrid.*:TemporalVerifier.StraightLeastSpeedMatchesTheClosedForm:TemporalVerifier.FarAheadIsCompleteAndGapsAreNeverComplete:TemporalVerifier.HorizonAtMostHalfAFootprintDefeatsEverySpeed:TemporalVerifier.BruteForceSamplesAgreeWithTheLateArea:TemporalVerifier.CoverageDoesNotDecreaseWithSpeed:PlannerHarness.EveryPlannerOnEveryScenario:MinSpeed.BracketEndsAreShortDecimalsWhenTheStartIsAThird:SweepPlot.*:TimelineCommand.CsvHasOneRowPerEventAndPlotIsWritten:TeamCommand.ATeamPlanFileRoundTrips:CertifiedPlanners.*:CertifiedPlannersTest.*:Issue15.NearlyHalfTurn*"
     CACHE STRING "GoogleTest filter of the suite run under the sanitizers")
 
 set(CMAKE_CXX_STANDARD 20)
@@ -40,8 +43,15 @@ if(CLM_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 if(CLM_SANITIZE)
+  # ccache (4.7) does not hash the ignorelist's contents, so after an edit of
+  # it would return objects built with the old list: its digest goes into the
+  # flags, and an edit reconfigures.
+  set(CLM_SANITIZER_IGNORELIST ${CMAKE_CURRENT_SOURCE_DIR}/tests/sanitizer_ignorelist.txt)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CLM_SANITIZER_IGNORELIST})
+  file(MD5 ${CLM_SANITIZER_IGNORELIST} CLM_SANITIZER_IGNORELIST_MD5)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
-                      -fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/tests/sanitizer_ignorelist.txt)
+                      -fsanitize-ignorelist=${CLM_SANITIZER_IGNORELIST}
+                      -DCLM_SANITIZER_IGNORELIST_MD5=${CLM_SANITIZER_IGNORELIST_MD5})
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
@@ -288,7 +298,7 @@ if(CLM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  add_executable(clm_tests
+  set(CLM_TEST_SOURCES
     tests/test_data.cpp
     tests/support/first_cover_oracle.cpp
     tests/support/grid_estimate.cpp
@@ -332,6 +342,18 @@ if(CLM_BUILD_TESTS)
     tests/app/hostile_input_test.cpp
     tests/properties/report_properties_test.cpp
   )
+  if(CLM_SANITIZE)
+    # Files whose every test CLM_SANITIZE_TEST_FILTER leaves out, and the
+    # oracles only they use: not compiled there.
+    list(REMOVE_ITEM CLM_TEST_SOURCES
+      tests/properties/report_properties_test.cpp
+      tests/app/sweep_plot_test.cpp
+      tests/proofs/failure_timeline_test.cpp
+      tests/proofs/temporal_dense_grid_test.cpp
+      tests/support/first_cover_oracle.cpp
+      tests/support/grid_estimate.cpp)
+  endif()
+  add_executable(clm_tests ${CLM_TEST_SOURCES})
   target_compile_definitions(clm_tests PRIVATE
     CLM_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     CLM_EXECUTABLE="$<TARGET_FILE:clm>")
