@@ -134,6 +134,7 @@ add_library(clm_planner
   planner/team_plan.cpp
   planner/team_planner.cpp
   planner/plan_search.cpp
+  planner/team_search.cpp
   planner/internal/float_geometry.cpp
   planner/internal/cover_model.cpp
   planner/internal/route.cpp
@@ -302,6 +303,7 @@ if(CLM_BUILD_TESTS)
     tests/proofs/verify_report_test.cpp
     tests/proofs/min_speed_test.cpp
     tests/proofs/certified_planners_test.cpp
+    tests/proofs/team_planners_test.cpp
     tests/proofs/internal/local_jet_test.cpp
     tests/proofs/mapped_at_time_test.cpp
     tests/proofs/worker_process_test.cpp
@@ -384,7 +386,7 @@ if(CLM_BUILD_BENCHMARKS)
   target_link_libraries(bench_planner PRIVATE clm_planner benchmark::benchmark clm_warnings)
   clm_use_fast_allocator(bench_planner)
   # Scenario benchmarks read data/ and link the I/O library.
-  foreach(bench bench_spatial bench_temporal bench_render bench_certified_planners)
+  foreach(bench bench_spatial bench_temporal bench_render bench_certified_planners bench_team)
     add_executable(${bench} benchmarks/${bench}.cpp)
     target_compile_definitions(${bench} PRIVATE CLM_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
     target_link_libraries(${bench} PRIVATE clm_io benchmark::benchmark clm_warnings)

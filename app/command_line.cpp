@@ -96,12 +96,14 @@ void add_scenario_inputs(CommandLine& cl, const std::string& plan_help) {
   cl.add_scenario_overrides();
 }
 
+std::size_t jobs_option(const CommandLine& cl) {
+  const auto jobs = cl.option("jobs");
+  return jobs ? parse_whole_number(*jobs, "--jobs", 1, 64) : 1;
+}
+
 ScenarioInputs read_scenario_inputs(const CommandLine& cl) {
   Scenario scenario = read_scenario_file(cl.positional(0), cl.overrides());
-  // Worker processes for the certifying planners, where the command offers --jobs.
-  std::size_t workers = 1;
-  if (const auto jobs = cl.option("jobs")) workers = parse_whole_number(*jobs, "--jobs", 1, 64);
-  TeamPlan plan = plan_from_file_or_planner(scenario, cl.option("plan"), workers);
+  TeamPlan plan = plan_from_file_or_planner(scenario, cl.option("plan"), jobs_option(cl));
   return {std::move(scenario), std::move(plan)};
 }
 

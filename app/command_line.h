@@ -57,6 +57,10 @@ std::vector<std::pair<std::string, std::string>> limit_flags();
 /// `--plan FILE`, `--json` and the scenario-field overrides.
 void add_scenario_inputs(CommandLine& cl, const std::string& plan_help);
 
+/// Worker processes for the certifying planners, where the command offers
+/// --jobs (1 when it is not given).
+std::size_t jobs_option(const CommandLine& cl);
+
 struct ScenarioInputs {
   Scenario scenario;
   TeamPlan plan;  ///< from --plan, else the scenario's planner's (scenario.uavs UAVs)

@@ -5,6 +5,7 @@
 #include "app/io/report_json.h"
 #include "geometry/input_error.h"
 #include "planner/planner.h"
+#include "proofs/certified_planners.h"
 #include "proofs/min_separation.h"
 #include "proofs/spatial_verifier.h"
 #include "proofs/temporal_verifier.h"
@@ -13,8 +14,10 @@ namespace clm::app {
 
 namespace {
 
-/// The team strategies tried when no --planner is given, in this order.
-const std::vector<std::string> kTeamPlanners = {"clm-certified", "clm-balanced", "clm-interleaved"};
+/// The team strategies tried when no --planner is given, in this order: the
+/// three fixed ones first (one plan each, cheap), then max-coverage's search
+/// at V (it verifies its best few candidates; complete means 100 %).
+const std::vector<std::string> kTeamPlanners = {"clm-certified", "clm-balanced", "clm-interleaved", "max-coverage"};
 
 struct Attempt {
   std::size_t uavs = 0;
@@ -27,8 +30,9 @@ nlohmann::json attempt_json(const Attempt& a) { return {{"uavs", a.uavs}, {"plan
 }  // namespace
 
 int run_min_uavs(const std::vector<std::string>& args, std::ostream& out) {
-  CommandLine cl("clm min-uavs SCENARIO --v-uav V [--max 16] [--planner P] [-o plan.json] [--json]", args);
+  CommandLine cl("clm min-uavs SCENARIO --v-uav V [--max 16] [--planner P] [--jobs N] [-o plan.json] [--json]", args);
   cl.add_option("max", "most UAVs tried (default 16)");
+  cl.add_option("jobs", "worker processes for max-coverage's certification (default 1)");
   cl.add_option("output,o", "write the plan found (or the largest team tried) here");
   cl.add_option("tol", "width of the coverage enclosure reported when no team is complete, percentage points (default 0.01)");
   cl.add_flag("json", "print the result as JSON");
@@ -46,6 +50,8 @@ int run_min_uavs(const std::vector<std::string>& args, std::ostream& out) {
   Scenario scenario = read_scenario_file(cl.positional(0), overrides);
   const std::vector<std::string> planners = chosen ? std::vector<std::string>{scenario.planner} : kTeamPlanners;
   const Corridor corridor(scenario.path, scenario.w);
+  CertifiedPlanningOptions planning_options;
+  planning_options.workers = jobs_option(cl);
 
   std::vector<Attempt> attempts;
   std::optional<TeamPlan> found;
@@ -56,7 +62,7 @@ int run_min_uavs(const std::vector<std::string>& args, std::ostream& out) {
       Attempt a{k, name, ""};
       try {
         check_plan_size_bound(scenario);
-        TeamPlan team = make_planner(name)->plan_team(scenario);
+        TeamPlan team = make_any_planner(name, planning_options)->plan_team(scenario);
         const SpatialResult spatial = verify_spatial(corridor, team, scenario.f);
         if (spatial.gap_free != Certainty::yes) {
           a.status = spatial.gap_free == Certainty::no ? "gaps" : "undecided";

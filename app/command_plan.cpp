@@ -5,6 +5,7 @@
 #include "app/io/scenario_reader.h"
 #include "planner/planner.h"
 #include "planner/timeline.h"
+#include "proofs/certified_planners.h"
 #include "proofs/plan_bounds.h"
 
 namespace clm::app {
@@ -53,7 +54,14 @@ int run_plan(const std::vector<std::string>& args, std::ostream& out) {
   cl.add_option("jobs", "worker processes for the certification of least-speed and max-coverage (default 1)");
   add_scenario_inputs(cl, "read this plan file (checked exactly) instead of planning");
   cl.parse(1);
-  const auto [scenario, plan] = read_scenario_inputs(cl);
+  auto [scenario, plan] = read_scenario_inputs(cl);
+  // Every team plan clm writes is certified: the searching planners did it
+  // themselves, the fixed strategies are certified here at v_uav.
+  if (!cl.option("plan") && plan.size() > 1 && plan.claims.empty()) {
+    CertifiedPlanningOptions options;
+    options.workers = jobs_option(cl);
+    plan.claims = certify_team_at_speed(scenario, plan, options);
+  }
   const TeamBounds bounds = team_bounds(plan, scenario);
   if (cl.flag("json")) {
     const nlohmann::json report = {{"scenario", scenario.name},
@@ -64,6 +72,7 @@ int run_plan(const std::vector<std::string>& args, std::ostream& out) {
   } else {
     print_plan_text(scenario, bounds, out);
     for (const Plan& uav : plan.uavs) print_claims_text(uav.claims, out);
+    print_claims_text(plan.claims, out);
   }
   if (const auto file = cl.option("output")) write_file_atomically(*file, team_plan_json(plan).dump(2) + "\n");
   return 0;

@@ -17,6 +17,9 @@ struct TeamPlan {
   std::vector<Plan> uavs;
   /// Name of the planner that made it ("" for a plan read from a file).
   std::string planner;
+  /// What a searching team planner certified about the whole team (K > 1;
+  /// a team of one carries its claims on its plan). Never trusted when read.
+  PlanClaims claims;
 
   TeamPlan() = default;
   /// A team of one.

@@ -198,7 +198,7 @@ TeamPlan interleaved_team(const Scenario& scenario, const std::string& planner) 
 }
 
 TeamPlan Planner::plan_team(const Scenario& scenario) const {
-  if (scenario.uavs != 1) throw InputError("uavs", "planner \"" + name() + "\" plans a single UAV (team planners: clm, clm-certified, clm-balanced, clm-interleaved)");
+  if (scenario.uavs != 1) throw InputError("uavs", "planner \"" + name() + "\" plans a single UAV (team planners: clm, clm-certified, clm-balanced, clm-interleaved, least-speed, max-coverage)");
   return plan(scenario);
 }
 

@@ -3,6 +3,9 @@
 #include "geometry/input_error.h"
 #include "planner/clm_certified_planner.h"
 #include "planner/plan_search.h"
+#include "planner/team_planner.h"
+#include "planner/team_search.h"
+#include "proofs/spatial_verifier.h"
 #include "proofs/min_speed.h"
 
 #include <algorithm>
@@ -55,10 +58,10 @@ struct SpeedVerdict {
   std::string reason;
 };
 
-SpeedVerdict certify_speed(const Scenario& scenario, const Corridor& corridor, Plan& plan, double estimate,
-                           const CertifiedPlanningOptions& options, bool repair) {
+/// The bracket of a plan (a team, or one UAV) whose spatial verdict is known.
+SpeedVerdict speed_verdict(const Scenario& scenario, const Corridor& corridor, const TeamPlan& team, const SpatialResult& spatial,
+                           double estimate, const CertifiedPlanningOptions& options) {
   SpeedVerdict out;
-  const SpatialResult spatial = verify_with_repairs(scenario, corridor, plan, repair);
   if (spatial.gap_free != Certainty::yes) {
     out.reason = spatial.gap_free == Certainty::no
                      ? "spatial gaps (" + std::to_string(spatial.gaps.size()) + ", " + spatial.gap_area.text() + " m^2)"
@@ -67,13 +70,19 @@ SpeedVerdict certify_speed(const Scenario& scenario, const Corridor& corridor, P
   }
   const Rational guess = guess_from(estimate, options.speed_tolerance, scenario);
   const MinSpeedResult r =
-      min_speed_near(corridor, plan, scenario, spatial, SpeedCriterion::complete, options.speed_tolerance, guess, kBracketStep);
+      min_speed_near(corridor, team, scenario, spatial, SpeedCriterion::complete, options.speed_tolerance, guess, kBracketStep);
   if (!r.bracket) {
     out.reason = r.reason;
     return out;
   }
   out.complete_at = r.bracket->hi;
   return out;
+}
+
+SpeedVerdict certify_speed(const Scenario& scenario, const Corridor& corridor, Plan& plan, double estimate,
+                           const CertifiedPlanningOptions& options, bool repair) {
+  const SpatialResult spatial = verify_with_repairs(scenario, corridor, plan, repair);
+  return speed_verdict(scenario, corridor, plan, spatial, estimate, options);
 }
 
 /// A plan's certified coverage enclosure at the scenario's v_uav.
@@ -83,10 +92,11 @@ struct CoverageVerdict {
   std::string reason;
 };
 
-CoverageVerdict certify_coverage(const Scenario& scenario, const Corridor& corridor, Plan& plan,
-                                 const CertifiedPlanningOptions& options, bool repair) {
+/// The coverage enclosure of a plan (a team, or one UAV) whose spatial
+/// verdict is known.
+CoverageVerdict coverage_verdict(const Scenario& scenario, const Corridor& corridor, const TeamPlan& team,
+                                 const SpatialResult& spatial, const CertifiedPlanningOptions& options) {
   CoverageVerdict out;
-  const SpatialResult spatial = verify_with_repairs(scenario, corridor, plan, repair);
   if (spatial.gap_free == Certainty::undecided) {
     out.reason = "spatial part undecided: " + spatial.reason;
     return out;
@@ -94,7 +104,7 @@ CoverageVerdict certify_coverage(const Scenario& scenario, const Corridor& corri
   TemporalOptions temporal;
   temporal.tolerance_percent = options.coverage_tolerance;
   temporal.workers = options.workers;
-  const TemporalResult r = verify_temporal(corridor, plan, scenario, spatial, temporal);
+  const TemporalResult r = verify_temporal(corridor, team, scenario, spatial, temporal);
   if (r.status == TemporalStatus::undecided) {
     out.reason = "temporal part undecided: " + r.reason;
     return out;
@@ -110,6 +120,12 @@ CoverageVerdict certify_coverage(const Scenario& scenario, const Corridor& corri
   const Rational hi = -floor_of(-r.coverage_percent.hi_rational() * scale) / scale;
   out.percent = std::make_pair(lo, hi);
   return out;
+}
+
+CoverageVerdict certify_coverage(const Scenario& scenario, const Corridor& corridor, Plan& plan,
+                                 const CertifiedPlanningOptions& options, bool repair) {
+  const SpatialResult spatial = verify_with_repairs(scenario, corridor, plan, repair);
+  return coverage_verdict(scenario, corridor, plan, spatial, options);
 }
 
 const PlanCandidate* find_origin(const PlanSearchResult& search, const std::string& origin) {
@@ -244,6 +260,125 @@ Plan MaxCoveragePlanner::plan(const Scenario& scenario) const {
     }
   }
   return out;
+}
+
+namespace {
+
+/// A team planner's fallback when the search has nothing (a finite
+/// horizon): clm-balanced's lanes.
+TeamSearchResult named_team(const Scenario& scenario, const std::string& planner) {
+  TeamSearchResult out;
+  TeamCandidate c;
+  c.team = BalancedLanesPlanner().plan_team(scenario);
+  c.team.planner = planner;
+  for (Plan& uav : c.team.uavs) uav.planner = planner;
+  c.origin = "clm-balanced's lanes (the search needs horizon \"full\")";
+  out.candidates.push_back(std::move(c));
+  out.family = "clm-balanced's lanes only (the search needs horizon \"full\")";
+  return out;
+}
+
+void append_reason(std::string& text, std::size_t candidate, const std::string& reason) {
+  text += (text.empty() ? "" : "; ") + std::string("candidate ") + std::to_string(candidate) + ": " + reason;
+}
+
+}  // namespace
+
+TeamPlan LeastSpeedPlanner::plan_team(const Scenario& scenario) const {
+  if (scenario.uavs == 1) return plan(scenario);
+  const Corridor corridor(scenario.path, scenario.w);
+  TeamSearchResult search = team_least_speed_candidates(scenario);
+  if (search.candidates.empty()) search = named_team(scenario, name());
+  std::optional<TeamCandidate> best;
+  SpeedVerdict best_verdict;
+  std::size_t verified = 0;
+  std::string rejected;
+  for (const auto& c : search.candidates) {
+    if (best_verdict.complete_at && c.estimated_speed >= best_verdict.complete_at->convert_to<double>()) continue;
+    if (verified == options_.max_candidates) break;
+    ++verified;
+    const SpatialResult spatial = verify_spatial(corridor, c.team, scenario.f);
+    SpeedVerdict v = speed_verdict(scenario, corridor, c.team, spatial, c.estimated_speed, options_);
+    if (!v.complete_at) {
+      append_reason(rejected, verified, v.reason);
+      continue;
+    }
+    if (!best_verdict.complete_at || *v.complete_at < *best_verdict.complete_at) {
+      best = c;
+      best_verdict = v;
+    }
+  }
+  TeamPlan out = best ? best->team : search.candidates.front().team;
+  out.planner = name();
+  PlanClaims& claims = out.claims;
+  claims.objective = "least common UAV speed at which the team is complete (m/s), certified to within " +
+                     to_exact_string(options_.speed_tolerance) + " m/s";
+  claims.searched = search.family + "; " + std::to_string(verified) + " candidates verified exactly";
+  if (best) {
+    claims.complete_at = best_verdict.complete_at;
+    claims.best = best->origin + ": complete at " + decimal(*best_verdict.complete_at) + " m/s (certified)";
+  } else {
+    claims.fallback = "no candidate was certified complete (" + rejected + "); the model's best is returned uncertified";
+  }
+  return out;
+}
+
+TeamPlan MaxCoveragePlanner::plan_team(const Scenario& scenario) const {
+  if (scenario.uavs == 1) return plan(scenario);
+  const Corridor corridor(scenario.path, scenario.w);
+  TeamSearchResult search = team_max_coverage_candidates(scenario);
+  if (search.candidates.empty()) search = named_team(scenario, name());
+  std::optional<TeamCandidate> best;
+  CoverageVerdict best_verdict;
+  std::size_t verified = 0;
+  std::string rejected;
+  for (const auto& c : search.candidates) {
+    if (best_verdict.percent && c.estimated_coverage <= best_verdict.percent->first.convert_to<double>()) continue;
+    if (verified == options_.max_candidates) break;
+    ++verified;
+    const SpatialResult spatial = verify_spatial(corridor, c.team, scenario.f);
+    CoverageVerdict v = coverage_verdict(scenario, corridor, c.team, spatial, options_);
+    if (!v.percent) {
+      append_reason(rejected, verified, v.reason);
+      continue;
+    }
+    if (!best_verdict.percent || v.percent->first > best_verdict.percent->first) {
+      best = c;
+      best_verdict = v;
+    }
+  }
+  TeamPlan out = best ? best->team : search.candidates.front().team;
+  out.planner = name();
+  PlanClaims& claims = out.claims;
+  claims.objective = "certified coverage percent of the team at v_uav = " + to_exact_string(scenario.v_uav) +
+                     " m/s (lower end of an enclosure at most " + to_exact_string(options_.coverage_tolerance) +
+                     " percentage points wide)";
+  claims.searched = search.family + "; " + std::to_string(verified) + " candidates verified exactly";
+  if (best) {
+    claims.coverage_at = scenario.v_uav;
+    claims.coverage_percent = best_verdict.percent;
+    if (best_verdict.complete) claims.complete_at = scenario.v_uav;
+    claims.best = best->origin + ": coverage [" + decimal(best_verdict.percent->first) + ", " +
+                  decimal(best_verdict.percent->second) + "] % (certified)";
+  } else {
+    claims.fallback = "no candidate's coverage was certified (" + rejected + "); the model's best is returned uncertified";
+  }
+  return out;
+}
+
+PlanClaims certify_team_at_speed(const Scenario& scenario, const TeamPlan& team, const CertifiedPlanningOptions& options) {
+  const Corridor corridor(scenario.path, scenario.w);
+  const CoverageVerdict v = coverage_verdict(scenario, corridor, team, verify_spatial(corridor, team, scenario.f), options);
+  PlanClaims claims;
+  claims.objective = "none (a fixed strategy); certified at the scenario's v_uav = " + to_exact_string(scenario.v_uav) + " m/s";
+  if (!v.percent) {
+    claims.fallback = "not certified: " + v.reason;
+    return claims;
+  }
+  claims.coverage_at = scenario.v_uav;
+  claims.coverage_percent = v.percent;
+  if (v.complete) claims.complete_at = scenario.v_uav;
+  return claims;
 }
 
 std::unique_ptr<Planner> make_any_planner(const std::string& name, const CertifiedPlanningOptions& options,

@@ -43,6 +43,10 @@ class LeastSpeedPlanner : public Planner {
   explicit LeastSpeedPlanner(CertifiedPlanningOptions options = {}) : options_(options) {}
   std::string name() const override { return "least-speed"; }
   Plan plan(const Scenario& scenario) const override;
+  /// K > 1: the least certified complete speed among the team search's
+  /// candidates (planner/team_search.h), the best few by the model verified;
+  /// the claims go on the team (TeamPlan::claims).
+  TeamPlan plan_team(const Scenario& scenario) const override;
   /// clm-certified's bound: the search first plans and certifies that plan;
   /// its own plans are checked against the leg limit when made.
   std::optional<Rational> leg_count_bound(const Scenario& scenario) const override {
@@ -61,6 +65,9 @@ class MaxCoveragePlanner : public Planner {
   explicit MaxCoveragePlanner(CertifiedPlanningOptions options = {}) : options_(options) {}
   std::string name() const override { return "max-coverage"; }
   Plan plan(const Scenario& scenario) const override;
+  /// K > 1: the largest certified coverage among the team search's
+  /// candidates, as plan_team of least-speed.
+  TeamPlan plan_team(const Scenario& scenario) const override;
   /// clm-certified's bound: the search first plans and certifies that plan;
   /// its own plans are checked against the leg limit when made.
   std::optional<Rational> leg_count_bound(const Scenario& scenario) const override {
@@ -70,6 +77,13 @@ class MaxCoveragePlanner : public Planner {
  private:
   CertifiedPlanningOptions options_;
 };
+
+/// A fixed team strategy's plan (clm, clm-certified, clm-balanced,
+/// clm-interleaved with K > 1) certified at the scenario's v_uav: its
+/// coverage enclosure (to options.coverage_tolerance) and complete_at =
+/// v_uav when it is complete, or `fallback` saying why nothing is certified.
+/// `clm plan` records these claims in every team plan file it writes.
+PlanClaims certify_team_at_speed(const Scenario& scenario, const TeamPlan& team, const CertifiedPlanningOptions& options = {});
 
 /// Every planner by name: the planner layer's ("clm", "clm-certified") and
 /// the certified ones above. InputError(field, ...) for an unknown name.

@@ -106,7 +106,7 @@ MinSpeedResult min_speed(const Corridor& corridor, const TeamPlan& plan, const S
   return out;
 }
 
-MinSpeedResult min_speed_near(const Corridor& corridor, const Plan& plan, const Scenario& scenario,
+MinSpeedResult min_speed_near(const Corridor& corridor, const TeamPlan& plan, const Scenario& scenario,
                               const SpatialResult& spatial, SpeedCriterion criterion, const Rational& tolerance,
                               const Rational& guess, const Rational& step) {
   MinSpeedResult out;

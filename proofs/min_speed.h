@@ -40,7 +40,7 @@ MinSpeedResult min_speed(const Corridor& corridor, const TeamPlan& team, const S
 /// verifications than min_speed when the guess is close; the same
 /// soundness (every verdict certified). No bracket when no speed up to 64
 /// (w/f) v_gv holds or a verdict stays undecided.
-MinSpeedResult min_speed_near(const Corridor& corridor, const Plan& plan, const Scenario& scenario,
+MinSpeedResult min_speed_near(const Corridor& corridor, const TeamPlan& team, const Scenario& scenario,
                               const SpatialResult& spatial, SpeedCriterion criterion, const Rational& tolerance,
                               const Rational& guess, const Rational& step);
 

@@ -103,14 +103,11 @@ void check_plan_size_bound(const Scenario& scenario) {
 
 nlohmann::json position_json(const PathPosition& p) { return {{"piece", p.piece}, {"at", exact_json(p.at)}}; }
 
-nlohmann::json plan_json(const Plan& plan) {
-  nlohmann::json legs = nlohmann::json::array(), traversals = nlohmann::json::array();
-  for (const auto& leg : plan.legs) legs.push_back(leg_json(leg));
-  for (const auto& s : plan.traversals) traversals.push_back(position_json(s));
-  nlohmann::json out = {{"legs", legs}};
-  if (!plan.planner.empty()) out["planner"] = plan.planner;
-  if (!plan.traversals.empty()) out["traversals"] = traversals;
-  const PlanClaims& claims = plan.claims;
+namespace {
+
+/// A searching planner's claims as the plan file's `complete_at`,
+/// `coverage` and `search` fields of `out` (one UAV's object, or a team's).
+void add_claims_json(const PlanClaims& claims, nlohmann::json& out) {
   if (claims.complete_at) out["complete_at"] = exact_json(*claims.complete_at);
   if (claims.coverage_percent && claims.coverage_at) {
     out["coverage"] = {{"v_uav", exact_json(*claims.coverage_at)},
@@ -122,10 +119,54 @@ nlohmann::json plan_json(const Plan& plan) {
     if (!claims.fallback.empty()) search["fallback"] = claims.fallback;
     out["search"] = search;
   }
+}
+
+}  // namespace
+
+nlohmann::json plan_json(const Plan& plan) {
+  nlohmann::json legs = nlohmann::json::array(), traversals = nlohmann::json::array();
+  for (const auto& leg : plan.legs) legs.push_back(leg_json(leg));
+  for (const auto& s : plan.traversals) traversals.push_back(position_json(s));
+  nlohmann::json out = {{"legs", legs}};
+  if (!plan.planner.empty()) out["planner"] = plan.planner;
+  if (!plan.traversals.empty()) out["traversals"] = traversals;
+  add_claims_json(plan.claims, out);
   return out;
 }
 
 namespace {
+
+/// A searching planner's claims (`complete_at`, `coverage`, `search`) of
+/// one UAV's object or a team's: read back, never trusted.
+PlanClaims read_claims(ObjectReader& reader) {
+  PlanClaims claims;
+  if (const auto* complete_at = reader.optional("complete_at")) {
+    claims.complete_at = read_rational(*complete_at, reader.field_of("complete_at"));
+    if (*claims.complete_at <= 0) throw InputError(reader.field_of("complete_at"), "must be > 0");
+  }
+  if (const auto* coverage = reader.optional("coverage")) {
+    ObjectReader c(*coverage, reader.field_of("coverage"));
+    claims.coverage_at = read_rational(c.required("v_uav"), c.field_of("v_uav"));
+    ObjectReader percent(c.required("percent"), c.field_of("percent"));
+    const Rational lo = read_rational(percent.required("lo"), percent.field_of("lo"));
+    const Rational hi = read_rational(percent.required("hi"), percent.field_of("hi"));
+    percent.reject_unknown();
+    c.reject_unknown();
+    if (!(0 <= lo && lo <= hi && hi <= 100)) {
+      throw InputError(c.field_of("percent"), "must satisfy 0 <= lo <= hi <= 100");
+    }
+    claims.coverage_percent = std::make_pair(lo, hi);
+  }
+  if (const auto* search = reader.optional("search")) {
+    ObjectReader r(*search, reader.field_of("search"));
+    if (const auto* v = r.optional("searched")) claims.searched = read_string(*v, r.field_of("searched"));
+    if (const auto* v = r.optional("objective")) claims.objective = read_string(*v, r.field_of("objective"));
+    if (const auto* v = r.optional("best")) claims.best = read_string(*v, r.field_of("best"));
+    if (const auto* v = r.optional("fallback")) claims.fallback = read_string(*v, r.field_of("fallback"));
+    r.reject_unknown();
+  }
+  return claims;
+}
 
 /// One UAV's plan: `{"planner"?, "traversals"?, "legs"}` under `prefix`
 /// ("" for a single-UAV file, "uavs[j]" in a team file). Not yet checked.
@@ -141,32 +182,7 @@ Plan read_plan_object(ObjectReader& reader, const Path& path) {
       path.check_position(plan.traversals.back(), field);
     }
   }
-  // Claims of a searching planner: read back, never trusted.
-  if (const auto* complete_at = reader.optional("complete_at")) {
-    plan.claims.complete_at = read_rational(*complete_at, reader.field_of("complete_at"));
-    if (*plan.claims.complete_at <= 0) throw InputError(reader.field_of("complete_at"), "must be > 0");
-  }
-  if (const auto* coverage = reader.optional("coverage")) {
-    ObjectReader c(*coverage, reader.field_of("coverage"));
-    plan.claims.coverage_at = read_rational(c.required("v_uav"), c.field_of("v_uav"));
-    ObjectReader percent(c.required("percent"), c.field_of("percent"));
-    const Rational lo = read_rational(percent.required("lo"), percent.field_of("lo"));
-    const Rational hi = read_rational(percent.required("hi"), percent.field_of("hi"));
-    percent.reject_unknown();
-    c.reject_unknown();
-    if (!(0 <= lo && lo <= hi && hi <= 100)) {
-      throw InputError(c.field_of("percent"), "must satisfy 0 <= lo <= hi <= 100");
-    }
-    plan.claims.coverage_percent = std::make_pair(lo, hi);
-  }
-  if (const auto* search = reader.optional("search")) {
-    ObjectReader r(*search, reader.field_of("search"));
-    if (const auto* v = r.optional("searched")) plan.claims.searched = read_string(*v, r.field_of("searched"));
-    if (const auto* v = r.optional("objective")) plan.claims.objective = read_string(*v, r.field_of("objective"));
-    if (const auto* v = r.optional("best")) plan.claims.best = read_string(*v, r.field_of("best"));
-    if (const auto* v = r.optional("fallback")) plan.claims.fallback = read_string(*v, r.field_of("fallback"));
-    r.reject_unknown();
-  }
+  plan.claims = read_claims(reader);
   const auto& legs = read_array(reader.required("legs"), reader.field_of("legs"));
   check_leg_count(legs.size(), reader.field_of("legs"), "legs");
   for (std::size_t i = 0; i < legs.size(); ++i) {
@@ -200,6 +216,7 @@ TeamPlan read_team_plan(const JsonValue& value, const Path& path) {
   }
   TeamPlan team;
   if (const auto* name = reader.optional("planner")) team.planner = read_string(*name, "planner");
+  team.claims = read_claims(reader);
   reader.reject_unknown();
   const auto& items = read_array(*uavs, "uavs");
   if (items.empty()) throw InputError("uavs", "must hold at least one UAV");
@@ -227,6 +244,7 @@ nlohmann::json team_plan_json(const TeamPlan& team) {
   }
   nlohmann::json out = {{"uavs", uavs}};
   if (!team.planner.empty()) out["planner"] = team.planner;
+  add_claims_json(team.claims, out);
   return out;
 }
 

@@ -48,6 +48,28 @@ TEST(TeamCommand, ATeamPlanFileRoundTrips) {
   EXPECT_EQ(report["temporal"]["status"], "complete");  // lanes of 200 m need 10 m/s; the scenario flies 25
 }
 
+TEST(TeamCommand, EveryTeamPlanFileIsCertifiedAtTheScenariosSpeed) {
+  // A fixed strategy's team: certified by `clm plan` at v_uav (straight
+  // flies 25 m/s; two lanes need 10), the claim the verifier's own verdict.
+  const auto file = test::write_temp_file("certified_team.json", "");
+  ASSERT_EQ(test::run_clm({"plan", kStraight, "--uavs", "2", "--planner", "clm-balanced", "-o", file.string()}).status, 0);
+  const auto j = nlohmann::json::parse(slurp(file));
+  ASSERT_TRUE(j.contains("coverage")) << j.dump();
+  EXPECT_EQ(j["coverage"]["v_uav"], "25");
+  EXPECT_EQ(j["complete_at"], "25");
+  EXPECT_EQ(j["coverage"]["percent"]["hi"], "100");
+  const auto report = nlohmann::json::parse(test::run_clm({"verify", kStraight, "--uavs", "2", "--json", "--plan", file.string()}).out);
+  EXPECT_EQ(report["temporal"]["status"], "complete");
+  // Below the lanes' speed the claim is the coverage enclosure, without complete_at.
+  ASSERT_EQ(test::run_clm({"plan", kStraight, "--uavs", "2", "--v-uav", "6", "-o", file.string()}).status, 0);
+  const auto slow = nlohmann::json::parse(slurp(file));
+  EXPECT_FALSE(slow.contains("complete_at"));
+  ASSERT_TRUE(slow.contains("coverage"));
+  const auto slow_report =
+      nlohmann::json::parse(test::run_clm({"verify", kStraight, "--uavs", "2", "--v-uav", "6", "--json", "--plan", file.string()}).out);
+  EXPECT_EQ(slow_report["temporal"]["status"], "failed");
+}
+
 TEST(TeamCommand, BadTeamFilesExitTwoNamingTheUavAndLeg) {
   const std::string a = R"({"line": {"from": [0, -50], "to": [0, 50]}})", b = R"({"line": {"from": [10, -50], "to": [10, 50]}})";
   const std::vector<std::pair<std::string, std::string>> cases = {
@@ -74,13 +96,14 @@ TEST(TeamCommand, BadTeamFilesExitTwoNamingTheUavAndLeg) {
 
 TEST(TeamCommand, MinUavsFindsTheLeastTeam) {
   // Lanes of w/K on the 3000 m line: K = 2 needs 10 m/s, K = 3 about 5.6.
-  const auto r = test::run_clm({"min-uavs", kStraight, "--v-uav", "8", "--max", "4", "--json"});
+  // (One strategy named: the default list ends with max-coverage's search, minutes here.)
+  const auto r = test::run_clm({"min-uavs", kStraight, "--v-uav", "8", "--max", "4", "--planner", "clm-certified", "--json"});
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["complete"], true);
   EXPECT_EQ(j["uavs"], 3);
   EXPECT_EQ(j["coverage_percent"]["lo"], "100");
-  const auto none = nlohmann::json::parse(test::run_clm({"min-uavs", kStraight, "--v-uav", "3", "--max", "2", "--json"}).out);
+  const auto none = nlohmann::json::parse(test::run_clm({"min-uavs", kStraight, "--v-uav", "3", "--max", "2", "--planner", "clm-certified", "--json"}).out);
   EXPECT_EQ(none["complete"], false);
   EXPECT_EQ(none["uavs"], 2);
 }

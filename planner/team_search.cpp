@@ -1,0 +1,134 @@
+#include "planner/team_search.h"
+
+#include "geometry/input_error.h"
+#include "planner/internal/cover_model.h"
+#include "planner/team_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+
+namespace clm {
+
+namespace {
+
+/// Sample spacing of the model, as a fraction of f (4 m at f = 100 m): the
+/// lane search evaluates a few hundred teams.
+constexpr double kSpacing = 1.0 / 25;
+/// Lane edge moves tried by the descent, as fractions of f, largest first.
+const std::vector<Rational> kEdgeSteps = {Rational(1, 2), Rational(1, 4), Rational(1, 10), Rational(1, 25)};
+
+/// The team's first-cover distances: for each sample the least over the
+/// UAVs of the distance each flies until it covers the sample.
+approx::CoverState team_state(const approx::CoverModel& model, const TeamPlan& team) {
+  approx::CoverState out = model.empty_state();
+  for (const Plan& uav : team.uavs) {
+    const approx::CoverState one = model.evaluate(uav);
+    for (std::size_t k = 0; k < out.distance.size(); ++k) out.distance[k] = std::min(out.distance[k], one.distance[k]);
+  }
+  return out;
+}
+
+struct Objective {
+  bool coverage = false;
+  double v_uav = 0;
+};
+
+/// The model's figures for a team (lower score is better).
+TeamCandidate evaluate(const approx::CoverModel& model, TeamPlan team, const Objective& objective, std::string origin) {
+  const approx::CoverState state = team_state(model, team);
+  TeamCandidate out;
+  out.estimated_speed = model.least_speed(state);
+  out.estimated_coverage = 100 * model.timely_area(state, objective.v_uav) / model.corridor_area();
+  out.team = std::move(team);
+  out.origin = std::move(origin);
+  return out;
+}
+
+double score(const TeamCandidate& c, const Objective& objective) {
+  return objective.coverage ? -c.estimated_coverage : c.estimated_speed;
+}
+
+std::string edges_text(const std::vector<Rational>& edges) {
+  std::string out;
+  for (const auto& e : edges) out += (out.empty() ? "" : ", ") + to_exact_string(e);
+  return "lane edges [" + out + "] m";
+}
+
+TeamCandidate lanes(const approx::CoverModel& model, const Scenario& scenario, const std::vector<Rational>& edges,
+                    const Objective& objective, const std::string& name, const std::string& how) {
+  return evaluate(model, lane_team(scenario, edges, true, name), objective, how + ", " + edges_text(edges));
+}
+
+/// Coordinate descent over the inner lane edges: each edge moved by each
+/// step both ways while that improves the model's score, lanes kept at
+/// least f/10 wide. Returns the best team found.
+TeamCandidate descend(const approx::CoverModel& model, const Scenario& scenario, std::vector<Rational> edges,
+                      const Objective& objective, const std::string& name, const std::string& how) {
+  const Rational least = scenario.f / 10;
+  TeamCandidate best = lanes(model, scenario, edges, objective, name, how);
+  for (const Rational& step_factor : kEdgeSteps) {
+    const Rational step = step_factor * scenario.f;
+    for (bool improved = true; improved;) {
+      improved = false;
+      for (std::size_t j = 1; j + 1 < edges.size(); ++j) {
+        for (const int sign : {-1, 1}) {
+          std::vector<Rational> trial = edges;
+          trial[j] += sign * step;
+          if (trial[j] - trial[j - 1] < least || trial[j + 1] - trial[j] < least) continue;
+          TeamCandidate c = lanes(model, scenario, trial, objective, name, how);
+          if (score(c, objective) < score(best, objective) - 1e-9) {
+            best = std::move(c);
+            edges = std::move(trial);
+            improved = true;
+          }
+        }
+      }
+    }
+  }
+  return best;
+}
+
+TeamSearchResult search(const Scenario& scenario, const Objective& objective, const std::string& name) {
+  TeamSearchResult out;
+  if (scenario.horizon || scenario.uavs < 2) return out;
+  const approx::CoverModel model(scenario, scenario.f.convert_to<double>() * kSpacing);
+  const auto equal = equal_lanes(scenario.w, scenario.uavs);
+  const auto balanced = balanced_lanes(scenario.path, scenario.w, scenario.f, scenario.uavs);
+  out.candidates.push_back(lanes(model, scenario, equal, objective, name, "equal lanes"));
+  out.candidates.push_back(lanes(model, scenario, balanced, objective, name, "balanced lanes"));
+  out.candidates.push_back(descend(model, scenario, equal, objective, name, "lanes by descent from equal lanes"));
+  out.candidates.push_back(descend(model, scenario, balanced, objective, name, "lanes by descent from balanced lanes"));
+  try {
+    out.candidates.push_back(evaluate(model, interleaved_team(scenario, name), objective, "clm-certified's traversals interleaved"));
+  } catch (const InputError&) {
+    // Fewer traversals than UAVs: no interleaved team.
+  }
+  std::stable_sort(out.candidates.begin(), out.candidates.end(), [&](const TeamCandidate& a, const TeamCandidate& b) {
+    return score(a, objective) < score(b, objective);
+  });
+  std::vector<TeamCandidate> unique;
+  for (auto& c : out.candidates) {
+    const bool seen = std::any_of(unique.begin(), unique.end(), [&](const TeamCandidate& u) { return u.team == c.team; });
+    if (!seen) unique.push_back(std::move(c));
+  }
+  out.candidates = std::move(unique);
+  out.family = "teams of " + std::to_string(scenario.uavs) +
+               " UAVs: lanes of the corridor (clm-certified in each lane, one pass along a lane no wider than f), "
+               "equal, balanced and with their edges set by coordinate descent on the model (" +
+               std::to_string(static_cast<int>(std::lround(scenario.f.convert_to<double>() * kSpacing))) +
+               " m sample grid), and clm-certified's traversals interleaved";
+  return out;
+}
+
+}  // namespace
+
+TeamSearchResult team_least_speed_candidates(const Scenario& scenario) {
+  return search(scenario, {false, scenario.v_uav.convert_to<double>()}, "least-speed");
+}
+
+TeamSearchResult team_max_coverage_candidates(const Scenario& scenario) {
+  return search(scenario, {true, scenario.v_uav.convert_to<double>()}, "max-coverage");
+}
+
+}  // namespace clm
