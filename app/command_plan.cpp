@@ -57,10 +57,10 @@ int run_plan(const std::vector<std::string>& args, std::ostream& out) {
   auto [scenario, plan] = read_scenario_inputs(cl);
   // Every team plan clm writes is certified: the searching planners did it
   // themselves, the fixed strategies are certified here at v_uav.
-  if (!cl.option("plan") && plan.size() > 1 && plan.claims.empty()) {
+  if (!cl.option("plan")) {
     CertifiedPlanningOptions options;
     options.workers = jobs_option(cl);
-    plan.claims = certify_team_at_speed(scenario, plan, options);
+    certify_uncertified_team(scenario, plan, options);
   }
   const TeamBounds bounds = team_bounds(plan, scenario);
   if (cl.flag("json")) {

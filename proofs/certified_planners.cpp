@@ -381,6 +381,10 @@ PlanClaims certify_team_at_speed(const Scenario& scenario, const TeamPlan& team,
   return claims;
 }
 
+void certify_uncertified_team(const Scenario& scenario, TeamPlan& team, const CertifiedPlanningOptions& options) {
+  if (team.size() > 1 && team.claims.empty()) team.claims = certify_team_at_speed(scenario, team, options);
+}
+
 std::unique_ptr<Planner> make_any_planner(const std::string& name, const CertifiedPlanningOptions& options,
                                           const std::string& field) {
   if (name == "least-speed") return std::make_unique<LeastSpeedPlanner>(options);

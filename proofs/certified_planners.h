@@ -84,6 +84,9 @@ class MaxCoveragePlanner : public Planner {
 /// v_uav when it is complete, or `fallback` saying why nothing is certified.
 /// `clm plan` records these claims in every team plan file it writes.
 PlanClaims certify_team_at_speed(const Scenario& scenario, const TeamPlan& team, const CertifiedPlanningOptions& options = {});
+/// A planned team (K > 1) without claims gets certify_team_at_speed's: what
+/// `clm plan` and Python's `clm.plan` do before a team plan leaves.
+void certify_uncertified_team(const Scenario& scenario, TeamPlan& team, const CertifiedPlanningOptions& options = {});
 
 /// Every planner by name: the planner layer's ("clm", "clm-certified") and
 /// the certified ones above. InputError(field, ...) for an unknown name.

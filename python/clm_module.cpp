@@ -13,6 +13,7 @@
 #include "app/io/scenario_reader.h"
 #include "geometry/input_error.h"
 #include "geometry/swath.h"
+#include "proofs/certified_planners.h"
 #include "proofs/failure_timeline.h"
 #include "proofs/min_speed.h"
 #include "proofs/verify_report.h"
@@ -98,7 +99,11 @@ PYBIND11_MODULE(_clm, m) {
   m.def(
       "plan",
       [](const std::string& scenario, const Overrides& overrides, const std::optional<std::string>& plan) {
-        return run([&] { return team_plan_json(read_inputs(scenario, overrides, plan).plan).dump(); });
+        return run([&] {
+          Inputs in = read_inputs(scenario, overrides, plan);
+          if (!plan) certify_uncertified_team(in.scenario, in.plan);  // every team plan clm makes leaves certified
+          return team_plan_json(in.plan).dump();
+        });
       },
       py::arg("scenario"), py::arg("overrides") = Overrides{}, py::arg("plan") = py::none());
   m.def(

@@ -61,6 +61,8 @@ def test_teams_min_speed_and_timeline_match_the_cli():
     sc = clm.Scenario(path, uavs=2)
     team = clm.plan(sc)
     assert len(team["uavs"]) == 2
+    # Certified at the scenario's 25 m/s, as `clm plan` does (two lanes need 10).
+    assert team["complete_at"] == "25" and team["coverage"]["percent"]["lo"] == "100"
     _, out, _ = cli("min-speed", path, "--uavs", "2", "--tol", "1/4", "--json")
     assert clm.min_speed(sc, tol=Fraction(1, 4)) == json.loads(out)
     _, out, _ = cli("timeline", os.path.join(DATA, "worst_alternating.json"), "--json")
