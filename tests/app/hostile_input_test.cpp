@@ -122,7 +122,7 @@ TEST(Issue15, TeamsObeyTheSameLimits) {
   // Each lane of a team is a plan of its own: the bound is checked for
   // all UAVs together, by every team planner and by min-uavs.
   const auto file = test::write_temp_file("long_line_team.json", scenario_with_pieces(R"({"line": 1e30})"));
-  for (const char* planner : {"clm", "clm-certified", "clm-balanced", "clm-interleaved"}) {
+  for (const char* planner : {"clm", "clm-certified", "clm-balanced", "clm-interleaved", "least-speed", "max-coverage"}) {
     EXPECT_TRUE(is_refused(test::run_clm({"plan", file.string(), "--uavs", "4", "--planner", planner}),
                            {"path", "team of 4", "--max-legs"}))
         << planner;
