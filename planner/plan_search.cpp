@@ -218,32 +218,32 @@ Rational ceil_centimetres(const Rational& q) {
 
 }  // namespace
 
+std::optional<TraversalEndAhead> nearest_traversal_end(const Plan& plan, const Rational& f, const Point2& x) {
+  std::optional<TraversalEndAhead> best;
+  for (std::size_t i = 0; i < plan.legs.size(); ++i) {
+    if (i >= plan.roles.size() || plan.roles[i] != LegRole::traversal) continue;
+    const auto* line = std::get_if<LineLeg>(&plan.legs[i]);
+    if (line == nullptr) continue;
+    const auto u = unit_direction(*line);
+    if (!u) continue;
+    for (int end = 0; end < 2; ++end) {
+      const Point2& at = end == 0 ? line->from : line->to;
+      const Vec2 out = end == 0 ? -*u : *u;
+      const Rational ahead = dot(x - at, out), side = cross(out, x - at);
+      if (ahead <= 0 || side > f / 2 || side < -f / 2) continue;
+      if (!best || ahead < best->ahead) best = TraversalEndAhead{i, end, ahead};
+    }
+  }
+  return best;
+}
+
 Plan extend_traversals_toward(const Plan& plan, const Rational& f, const std::vector<Point2>& points, const Rational& margin) {
   // Extension wanted at each traversal's start (index 0) and end (index 1).
   std::vector<std::array<Rational, 2>> wanted(plan.legs.size(), {Rational(0), Rational(0)});
   for (const Point2& x : points) {
-    std::optional<std::pair<std::size_t, int>> best;
-    Rational best_ahead;
-    for (std::size_t i = 0; i < plan.legs.size(); ++i) {
-      if (i >= plan.roles.size() || plan.roles[i] != LegRole::traversal) continue;
-      const auto* line = std::get_if<LineLeg>(&plan.legs[i]);
-      if (line == nullptr) continue;
-      const auto u = unit_direction(*line);
-      if (!u) continue;
-      for (int end = 0; end < 2; ++end) {
-        const Point2& at = end == 0 ? line->from : line->to;
-        const Vec2 out = end == 0 ? -*u : *u;
-        const Rational ahead = dot(x - at, out), side = cross(out, x - at);
-        if (ahead <= 0 || side > f / 2 || side < -f / 2) continue;
-        if (!best || ahead < best_ahead) {
-          best = std::make_pair(i, end);
-          best_ahead = ahead;
-        }
-      }
-    }
-    if (best) {
-      Rational& w = wanted[best->first][best->second];
-      w = std::max(w, ceil_centimetres(best_ahead + margin));
+    if (const auto best = nearest_traversal_end(plan, f, x)) {
+      Rational& w = wanted[best->leg][best->end];
+      w = std::max(w, ceil_centimetres(best->ahead + margin));
     }
   }
   Plan out = plan;

@@ -8,6 +8,7 @@
 #include "planner/plan.h"
 #include "planner/scenario.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,5 +60,15 @@ PlanSearchResult max_coverage_candidates(const Scenario& scenario);
 /// with role `traversal` whose length is rational; the rest stay as they
 /// are. Returns the plan unchanged when no end lies before a point.
 Plan extend_traversals_toward(const Plan& plan, const Rational& f, const std::vector<Point2>& points, const Rational& margin);
+
+/// The traversal end of `plan` that `point` lies beyond by the least
+/// distance (within half a footprint sideways), as extend_traversals_toward
+/// chooses it: leg index, end (0 its start, 1 its end), distance ahead.
+struct TraversalEndAhead {
+  std::size_t leg = 0;
+  int end = 0;
+  Rational ahead;
+};
+std::optional<TraversalEndAhead> nearest_traversal_end(const Plan& plan, const Rational& f, const Point2& point);
 
 }  // namespace clm

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 
 namespace clm {
 
@@ -15,6 +16,10 @@ namespace {
 /// Sample spacing of the model, as a fraction of f (4 m at f = 100 m): the
 /// lane search evaluates a few hundred teams.
 constexpr double kSpacing = 1.0 / 25;
+/// The most uncovered area, as a share of the corridor's, that a candidate
+/// may leave for the certifier's gap repair (plain lanes' slivers are
+/// about 0.5 %).
+constexpr double kRepairableGapShare = 0.02;
 /// Lane edge moves tried by the descent, as fractions of f, largest first.
 const std::vector<Rational> kEdgeSteps = {Rational(1, 2), Rational(1, 4), Rational(1, 10), Rational(1, 25)};
 
@@ -38,7 +43,12 @@ struct Objective {
 TeamCandidate evaluate(const approx::CoverModel& model, TeamPlan team, const Objective& objective, std::string origin) {
   const approx::CoverState state = team_state(model, team);
   TeamCandidate out;
-  out.estimated_speed = model.least_speed(state);
+  // Plain lanes leave thin slivers the certifier repairs: rank by the
+  // covered samples, unless more than a sliver's worth is left uncovered.
+  out.estimated_gap_area = model.uncovered_area(state);
+  out.estimated_speed = out.estimated_gap_area <= kRepairableGapShare * model.corridor_area()
+                            ? model.least_speed_of_covered(state)
+                            : std::numeric_limits<double>::infinity();
   out.estimated_coverage = 100 * model.timely_area(state, objective.v_uav) / model.corridor_area();
   out.team = std::move(team);
   out.origin = std::move(origin);
@@ -55,18 +65,21 @@ std::string edges_text(const std::vector<Rational>& edges) {
   return "lane edges [" + out + "] m";
 }
 
+/// Lanes between `edges`, each clm-certified's plan of its lane
+/// (`certified`) or Algorithm 1's (thin gaps left for the certifier's repair).
 TeamCandidate lanes(const approx::CoverModel& model, const Scenario& scenario, const std::vector<Rational>& edges,
-                    const Objective& objective, const std::string& name, const std::string& how) {
-  return evaluate(model, lane_team(scenario, edges, true, name), objective, how + ", " + edges_text(edges));
+                    bool certified, const Objective& objective, const std::string& name, const std::string& how) {
+  return evaluate(model, lane_team(scenario, edges, certified, name), objective,
+                  how + (certified ? ", clm-certified in each lane, " : ", Algorithm 1 in each lane, ") + edges_text(edges));
 }
 
 /// Coordinate descent over the inner lane edges: each edge moved by each
 /// step both ways while that improves the model's score, lanes kept at
 /// least f/10 wide. Returns the best team found.
-TeamCandidate descend(const approx::CoverModel& model, const Scenario& scenario, std::vector<Rational> edges,
+TeamCandidate descend(const approx::CoverModel& model, const Scenario& scenario, std::vector<Rational> edges, bool certified,
                       const Objective& objective, const std::string& name, const std::string& how) {
   const Rational least = scenario.f / 10;
-  TeamCandidate best = lanes(model, scenario, edges, objective, name, how);
+  TeamCandidate best = lanes(model, scenario, edges, certified, objective, name, how);
   for (const Rational& step_factor : kEdgeSteps) {
     const Rational step = step_factor * scenario.f;
     for (bool improved = true; improved;) {
@@ -76,7 +89,7 @@ TeamCandidate descend(const approx::CoverModel& model, const Scenario& scenario,
           std::vector<Rational> trial = edges;
           trial[j] += sign * step;
           if (trial[j] - trial[j - 1] < least || trial[j + 1] - trial[j] < least) continue;
-          TeamCandidate c = lanes(model, scenario, trial, objective, name, how);
+          TeamCandidate c = lanes(model, scenario, trial, certified, objective, name, how);
           if (score(c, objective) < score(best, objective) - 1e-9) {
             best = std::move(c);
             edges = std::move(trial);
@@ -95,10 +108,12 @@ TeamSearchResult search(const Scenario& scenario, const Objective& objective, co
   const approx::CoverModel model(scenario, scenario.f.convert_to<double>() * kSpacing);
   const auto equal = equal_lanes(scenario.w, scenario.uavs);
   const auto balanced = balanced_lanes(scenario.path, scenario.w, scenario.f, scenario.uavs);
-  out.candidates.push_back(lanes(model, scenario, equal, objective, name, "equal lanes"));
-  out.candidates.push_back(lanes(model, scenario, balanced, objective, name, "balanced lanes"));
-  out.candidates.push_back(descend(model, scenario, equal, objective, name, "lanes by descent from equal lanes"));
-  out.candidates.push_back(descend(model, scenario, balanced, objective, name, "lanes by descent from balanced lanes"));
+  for (const bool certified : {true, false}) {
+    out.candidates.push_back(lanes(model, scenario, equal, certified, objective, name, "equal lanes"));
+    out.candidates.push_back(lanes(model, scenario, balanced, certified, objective, name, "balanced lanes"));
+    out.candidates.push_back(descend(model, scenario, equal, certified, objective, name, "lanes by descent from equal lanes"));
+    out.candidates.push_back(descend(model, scenario, balanced, certified, objective, name, "lanes by descent from balanced lanes"));
+  }
   try {
     out.candidates.push_back(evaluate(model, interleaved_team(scenario, name), objective, "clm-certified's traversals interleaved"));
   } catch (const InputError&) {
@@ -114,7 +129,8 @@ TeamSearchResult search(const Scenario& scenario, const Objective& objective, co
   }
   out.candidates = std::move(unique);
   out.family = "teams of " + std::to_string(scenario.uavs) +
-               " UAVs: lanes of the corridor (clm-certified in each lane, one pass along a lane no wider than f), "
+               " UAVs: lanes of the corridor (clm-certified or Algorithm 1 in each lane, its thin gaps repaired; one pass "
+               "along a lane no wider than f), "
                "equal, balanced and with their edges set by coordinate descent on the model (" +
                std::to_string(static_cast<int>(std::lround(scenario.f.convert_to<double>() * kSpacing))) +
                " m sample grid), and clm-certified's traversals interleaved";

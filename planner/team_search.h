@@ -12,8 +12,8 @@
 /// team's least first-cover distance.
 ///
 /// What is searched: lane teams (one UAV per band of offsets, each flying
-/// clm-certified's plan of its band, or one pass along it when the band is
-/// no wider than f) whose K - 1 inner lane edges are set by coordinate
+/// clm-certified's plan of its band, or Algorithm 1's whose thin gaps the
+/// certifier repairs, or one pass along it when the band is no wider than f) whose K - 1 inner lane edges are set by coordinate
 /// descent on the model, from equal lanes and from balanced ones; and
 /// clm-certified's traversals dealt to the K UAVs in turn (interleaved).
 
@@ -28,7 +28,8 @@ namespace clm {
 /// A proposed team plan and what the model expects of it.
 struct TeamCandidate {
   TeamPlan team;
-  double estimated_speed = 0;     ///< sup min_j D_j(x) / e(x), m/s
+  double estimated_speed = 0;     ///< sup min_j D_j(x) / e(x) over the covered samples, m/s
+  double estimated_gap_area = 0;  ///< area of the samples no UAV covers, m^2
   double estimated_coverage = 0;  ///< percent mapped in time at the scenario's v_uav
   std::string origin;             ///< how it was made, with its lane edges
 };

@@ -278,6 +278,38 @@ TeamSearchResult named_team(const Scenario& scenario, const std::string& planner
   return out;
 }
 
+/// verify_with_repairs for a team: each gap witness extends the traversal
+/// end, of whichever UAV, that it lies beyond by the least distance.
+SpatialResult verify_team_with_repairs(const Scenario& scenario, const Corridor& corridor, TeamPlan& team) {
+  SpatialResult spatial = verify_spatial(corridor, team, scenario.f);
+  for (int round = 0; round < kRepairRounds && spatial.gap_free == Certainty::no; ++round) {
+    std::vector<std::vector<Point2>> mine(team.size());
+    for (const auto& gap : spatial.gaps) {
+      std::optional<std::pair<std::size_t, Rational>> best;
+      for (std::size_t j = 0; j < team.size(); ++j) {
+        const auto end = nearest_traversal_end(team.uavs[j], scenario.f, gap.witness);
+        if (end && (!best || end->ahead < best->second)) best = std::make_pair(j, end->ahead);
+      }
+      if (best) mine[best->first].push_back(gap.witness);
+    }
+    bool changed = false;
+    for (std::size_t j = 0; j < team.size(); ++j) {
+      if (mine[j].empty()) continue;
+      Plan repaired = extend_traversals_toward(team.uavs[j], scenario.f, mine[j], repair_margin(scenario));
+      changed = changed || repaired.legs.size() != team.uavs[j].legs.size();
+      team.uavs[j] = std::move(repaired);
+    }
+    if (!changed) break;
+    spatial = verify_spatial(corridor, team, scenario.f);
+  }
+  return spatial;
+}
+
+/// Candidates are verified family by family, the best few of each: plain
+/// lanes (Algorithm 1, gaps repaired) often promise more than their repairs
+/// keep, and must not crowd out the gap-free families.
+std::size_t family_of(const TeamCandidate& c) { return c.origin.find("Algorithm 1") != std::string::npos ? 1 : 0; }
+
 void append_reason(std::string& text, std::size_t candidate, const std::string& reason) {
   text += (text.empty() ? "" : "; ") + std::string("candidate ") + std::to_string(candidate) + ": " + reason;
 }
@@ -291,20 +323,22 @@ TeamPlan LeastSpeedPlanner::plan_team(const Scenario& scenario) const {
   if (search.candidates.empty()) search = named_team(scenario, name());
   std::optional<TeamCandidate> best;
   SpeedVerdict best_verdict;
-  std::size_t verified = 0;
+  std::size_t verified = 0, per_family[2] = {0, 0};
   std::string rejected;
   for (const auto& c : search.candidates) {
     if (best_verdict.complete_at && c.estimated_speed >= best_verdict.complete_at->convert_to<double>()) continue;
-    if (verified == options_.max_candidates) break;
+    if (per_family[family_of(c)] == options_.max_candidates) continue;
+    ++per_family[family_of(c)];
     ++verified;
-    const SpatialResult spatial = verify_spatial(corridor, c.team, scenario.f);
-    SpeedVerdict v = speed_verdict(scenario, corridor, c.team, spatial, c.estimated_speed, options_);
+    TeamCandidate candidate = c;
+    const SpatialResult spatial = verify_team_with_repairs(scenario, corridor, candidate.team);
+    SpeedVerdict v = speed_verdict(scenario, corridor, candidate.team, spatial, c.estimated_speed, options_);
     if (!v.complete_at) {
       append_reason(rejected, verified, v.reason);
       continue;
     }
     if (!best_verdict.complete_at || *v.complete_at < *best_verdict.complete_at) {
-      best = c;
+      best = std::move(candidate);
       best_verdict = v;
     }
   }
@@ -330,20 +364,22 @@ TeamPlan MaxCoveragePlanner::plan_team(const Scenario& scenario) const {
   if (search.candidates.empty()) search = named_team(scenario, name());
   std::optional<TeamCandidate> best;
   CoverageVerdict best_verdict;
-  std::size_t verified = 0;
+  std::size_t verified = 0, per_family[2] = {0, 0};
   std::string rejected;
   for (const auto& c : search.candidates) {
     if (best_verdict.percent && c.estimated_coverage <= best_verdict.percent->first.convert_to<double>()) continue;
-    if (verified == options_.max_candidates) break;
+    if (per_family[family_of(c)] == options_.max_candidates) continue;
+    ++per_family[family_of(c)];
     ++verified;
-    const SpatialResult spatial = verify_spatial(corridor, c.team, scenario.f);
-    CoverageVerdict v = coverage_verdict(scenario, corridor, c.team, spatial, options_);
+    TeamCandidate candidate = c;
+    const SpatialResult spatial = verify_team_with_repairs(scenario, corridor, candidate.team);
+    CoverageVerdict v = coverage_verdict(scenario, corridor, candidate.team, spatial, options_);
     if (!v.percent) {
       append_reason(rejected, verified, v.reason);
       continue;
     }
     if (!best_verdict.percent || v.percent->first > best_verdict.percent->first) {
-      best = c;
+      best = std::move(candidate);
       best_verdict = v;
     }
   }
