@@ -1,6 +1,7 @@
 #include "planner/team_search.h"
 
 #include "geometry/input_error.h"
+#include "geometry/tolerances.h"
 #include "planner/internal/cover_model.h"
 #include "planner/team_planner.h"
 
@@ -90,7 +91,7 @@ TeamCandidate descend(const approx::CoverModel& model, const Scenario& scenario,
           trial[j] += sign * step;
           if (trial[j] - trial[j - 1] < least || trial[j + 1] - trial[j] < least) continue;
           TeamCandidate c = lanes(model, scenario, trial, certified, objective, name, how);
-          if (score(c, objective) < score(best, objective) - 1e-9) {
+          if (score(c, objective) < score(best, objective) - tolerance::kSearchScoreSlack) {
             best = std::move(c);
             edges = std::move(trial);
             improved = true;
