@@ -42,7 +42,7 @@ inline const Rational kSlackRoundingRelative(1, 1000000);
 
 /// A candidate plan's estimated score must beat the best by this much to
 /// replace it, so rounding noise does not make the planner search flip
-/// between equal plans (plan_search); also the slack of the floating-point
+/// between equal plans (plan_search, team_search); also the slack of the floating-point
 /// check that an offset keeps every arc's radius at least f/2 (route_search).
 inline constexpr double kSearchScoreSlack = 1e-9;
 
