@@ -22,7 +22,7 @@ set(CLM_FUZZ_SECONDS 12 CACHE STRING "Seconds each fuzz target runs in the test 
 # verifications (54 s of CPU in the release build) run instrumented as fuzz
 # seeds, spatially.
 set(CLM_SANITIZE_TEST_FILTER
-    "-ReportProperties*:Theorem3.*:FailureTimeline.*:TeamPlanners.LanesAreGapFreeOnEveryScenario:Team.TwoHalves*:Team.Swapping*:TimelineCommand.Json*:TemporalVerifier.Workers*:SweepCommand.WorkerProcesses*:TeamCommand.MinUavs*:TemporalVerifier.BruteForceOnACurvedPath*:Scenarios/TemporalDenseGrid.*:TemporalVerifier.StraightLeastSpeedMatchesTheClosedForm:TemporalVerifier.FarAheadIsCompleteAndGapsAreNeverComplete:TemporalVerifier.HorizonAtMostHalfAFootprintDefeatsEverySpeed:TemporalVerifier.BruteForceSamplesAgreeWithTheLateArea:TemporalVerifier.CoverageDoesNotDecreaseWithSpeed:PlannerHarness.EveryPlannerOnEveryScenario:MinSpeed.BracketEndsAreShortDecimalsWhenTheStartIsAThird:SweepPlot.*:TimelineCommand.CsvHasOneRowPerEventAndPlotIsWritten:TeamCommand.ATeamPlanFileRoundTrips:CertifiedPlanners.*:CertifiedPlannersTest.*:Issue15.NearlyHalfTurn*"
+    "-ReportProperties*:Theorem3.*:FailureTimeline.*:TeamPlanners.LanesAreGapFreeOnEveryScenario:Team.TwoHalves*:Team.Swapping*:TimelineCommand.Json*:TemporalVerifier.Workers*:SweepCommand.WorkerProcesses*:TeamCommand.MinUavs*:TemporalVerifier.BruteForceOnACurvedPath*:Scenarios/TemporalDenseGrid.*:TemporalVerifier.StraightLeastSpeedMatchesTheClosedForm:TemporalVerifier.FarAheadIsCompleteAndGapsAreNeverComplete:TemporalVerifier.HorizonAtMostHalfAFootprintDefeatsEverySpeed:TemporalVerifier.BruteForceSamplesAgreeWithTheLateArea:TemporalVerifier.CoverageDoesNotDecreaseWithSpeed:PlannerHarness.EveryPlannerOnEveryScenario:MinSpeed.BracketEndsAreShortDecimalsWhenTheStartIsAThird:SweepPlot.*:TimelineCommand.CsvHasOneRowPerEventAndPlotIsWritten:TeamCommand.ATeamPlanFileRoundTrips:CertifiedPlanners.*:CertifiedPlannersTest.*:TeamSearchPlanners.*:TeamSearchPlannersTest.*:TeamCommand.EveryTeamPlanFile*:Issue15.NearlyHalfTurn*"
     CACHE STRING "GoogleTest filter of the suite run under the sanitizers")
 
 set(CMAKE_CXX_STANDARD 20)
@@ -352,6 +352,7 @@ if(CLM_BUILD_TESTS)
       tests/app/sweep_plot_test.cpp
       tests/proofs/failure_timeline_test.cpp
       tests/proofs/temporal_dense_grid_test.cpp
+      tests/proofs/team_planners_test.cpp
       tests/support/first_cover_oracle.cpp
       tests/support/grid_estimate.cpp)
   endif()
