@@ -17,6 +17,8 @@ namespace {
 /// of its routes, as fractions of f (4 m and 2 m at f = 100 m).
 constexpr double kSearchSpacing = 1.0 / 25;
 constexpr double kRankingSpacing = 1.0 / 50;
+/// Lane block lengths the least-speed search proposes, arc length in f.
+const std::vector<double> kLaneBlockLengths = {1.0, 1.5, 2.0, 3.0, 4.0};
 
 std::vector<approx::FloatLeg> float_legs_of(const Plan& plan) {
   std::vector<approx::FloatLeg> out;
@@ -138,6 +140,12 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
   options.v_uav = v;
   options.offsets = approx::default_offsets(scenario, objective == approx::SearchObjective::timely_area);
   if (objective == approx::SearchObjective::timely_area) options.skip_factors = {1.5, 2.0};
+  if (objective == approx::SearchObjective::least_speed) {
+    // Lane blocks on tight curves (radius at most w: the corridor there is
+    // (nearly) a half-disc and traversals across it fan out).
+    options.lane_block_lengths = kLaneBlockLengths;
+    options.lane_block_max_radius = scenario.w.convert_to<double>();
+  }
   const Plan reference = ClmCertifiedPlanner().plan(scenario);
   options.reference = float_legs_of(reference);
   std::vector<approx::SearchedRoute> routes = approx::search_routes(coarse, scenario, options);
@@ -151,7 +159,9 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
   out.summary.family =
       "staircase routes in path coordinates (traversals across the path at chosen positions, ending at offsets " +
       std::string(objective == approx::SearchObjective::timely_area ? "f/2" : "f") +
-      " apart, so partial traversals and narrower bands; transits and lanes along it), beam search of width " +
+      " apart, so partial traversals and narrower bands; transits and lanes along it" +
+      std::string(options.lane_block_lengths.empty() ? "" : "; lane blocks, forward and back, on arcs of radius at most w") +
+      "), beam search of width " +
       std::to_string(options.beam_width) + " on a " + std::to_string(static_cast<int>(std::lround(f * kSearchSpacing))) +
       " m sample grid, ranked on a " + std::to_string(static_cast<int>(std::lround(f * kRankingSpacing))) + " m grid";
   for (const auto& route : routes) {

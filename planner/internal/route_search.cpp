@@ -96,12 +96,15 @@ struct Node {
   double covered_area = 0;    ///< area of the covered samples
   double score = 0;           ///< lower is better
   bool terminal = false;
+  bool block_back = false;    ///< ends with a lane block back at its start (none follows)
 };
 
-/// A child before it is materialised: its parent, its two new stops, what
-/// it covers first and its figures.
+/// A child before it is materialised: its parent, its new stops (the last
+/// one at arc length s and offset index `offset`), what it covers first and
+/// its figures.
 struct Child {
   std::size_t parent;
+  std::vector<std::pair<double, std::size_t>> stops;
   double s;
   std::size_t offset;
   std::vector<std::pair<std::size_t, float>> covered;
@@ -109,6 +112,7 @@ struct Child {
   std::size_t cursor, lost_cursor;
   double score;
   bool terminal;
+  bool block_back = false;
 };
 
 class Search {
@@ -281,19 +285,94 @@ class Search {
         children.push_back(std::move(child));
       }
     }
+    expand_lane_blocks(node, index, children, bound);
+  }
+
+  /// Whether [a, b] meets an arc of radius at most the lane-block limit.
+  bool tight_arc_between(double a, double b) const {
+    for (const auto& piece : model_.path().pieces()) {
+      if (!piece.arc || piece.s0 + piece.length <= a || piece.s0 >= b) continue;
+      if (piece.radius <= options_.lane_block_max_radius) return true;
+    }
+    return false;
+  }
+
+  /// Lane blocks from the node's last stop (s, b): lanes at b, b +- f, ...
+  /// (k of them, toward the other side), alternately forward to s + L and
+  /// back to s, each joined to the next by a step across; a block with an
+  /// even count ends back at s, and then either stays there (the search
+  /// goes on from s, traversals covering what the lanes left) or flies its
+  /// last lane forward again to s + L (a transit, cheap when that lane is
+  /// the inner one of a tight arc).
+  void expand_lane_blocks(const Node& node, std::size_t index, std::vector<Child>& children, double bound) {
+    if (options_.lane_block_lengths.empty() || node.block_back) return;
+    const double s = node.stops.back().first, d = model_.path().length();
+    const std::size_t at = node.stops.back().second;
+    const double f = model_.f();
+    for (const double factor : options_.lane_block_lengths) {
+      const double end = std::min(d, s + factor * f);
+      if (end <= s + f / 2) continue;
+      if (!tight_arc_between(s, end)) continue;
+      for (const int direction : {-1, 1}) {
+        std::vector<std::pair<double, std::size_t>> stops;
+        std::size_t lane = at;
+        double here = s;
+        for (int k = 1;; ++k) {
+          if (!geometry_.offset_allowed(s, end, offsets_[lane])) break;
+          const double there = here == s ? end : s;
+          stops.push_back({there, lane});
+          here = there;
+          if (k >= 2) {
+            std::vector<std::pair<double, std::size_t>> block = stops;
+            if (here == s) {
+              auto closed = block;
+              closed.push_back({end, lane});
+              push_child(evaluate_stops(node, index, std::move(closed)), children, bound);
+            }
+            Child back = evaluate_stops(node, index, std::move(block));
+            back.block_back = here == s;
+            push_child(std::move(back), children, bound);
+          }
+          const long next_lane = static_cast<long>(lane) + direction;
+          if (next_lane < 0 || next_lane >= static_cast<long>(offsets_.size())) break;
+          lane = static_cast<std::size_t>(next_lane);
+          stops.push_back({here, lane});
+        }
+      }
+    }
+  }
+
+  void push_child(Child child, std::vector<Child>& children, double bound) {
+    if (options_.objective == SearchObjective::least_speed && child.score >= bound) return;
+    children.push_back(std::move(child));
   }
 
   /// The child that flies along to `next` and across to offset `to`.
   Child evaluate(const Node& node, std::size_t index, double next, std::size_t to, bool across_only) {
-    const double s = node.stops.back().first;
     const std::size_t at = node.stops.back().second;
+    std::vector<std::pair<double, std::size_t>> stops;
+    if (!across_only) stops.push_back({next, at});
+    stops.push_back({next, to});
+    return evaluate_stops(node, index, std::move(stops));
+  }
+
+  /// The child that flies through `stops` (each sharing its position or
+  /// its offset with the one before).
+  Child evaluate_stops(const Node& node, std::size_t index, std::vector<std::pair<double, std::size_t>> stops) {
     std::vector<FloatLeg> legs;
     const FloatPath& path = model_.path();
-    if (!across_only) {
-      legs = float_along(path, s, next, offsets_[at]);
+    auto [s, at] = node.stops.back();
+    for (const auto& [t, to] : stops) {
+      if (t != s) {
+        for (const auto& leg : float_along(path, s, t, offsets_[at])) legs.push_back(leg);
+      }
+      if (to != at) legs.push_back(line_leg(path.point(t, offsets_[at]), path.point(t, offsets_[to])));
+      s = t;
+      at = to;
     }
-    legs.push_back(line_leg(path.point(next, offsets_[at]), path.point(next, offsets_[to])));
-    Child child{index, next, to, model_.newly_covered(node.state, legs), node.state.flown, node.max_ratio,
+    const double next = s;
+    const std::size_t to = at;
+    Child child{index, std::move(stops), next, to, model_.newly_covered(node.state, legs), node.state.flown, node.max_ratio,
                 node.timely, node.lost, node.covered_area, node.cursor, node.lost_cursor, 0, false};
     for (const auto& leg : legs) child.flown += leg.length;
     const auto& samples = model_.samples();
@@ -363,8 +442,9 @@ class Search {
   Node materialise(const Node& parent, const Child& child) {
     Node out;
     out.stops = parent.stops;
-    if (out.stops.back().first != child.s) out.stops.push_back({child.s, out.stops.back().second});
-    out.stops.push_back({child.s, child.offset});
+    for (const auto& stop : child.stops) {
+      if (out.stops.back() != stop) out.stops.push_back(stop);
+    }
     out.state = parent.state;
     for (const auto& [k, d] : child.covered) out.state.distance[k] = d;
     out.state.flown = child.flown;
@@ -377,6 +457,7 @@ class Search {
     out.covered_area = child.covered_area;
     out.score = child.score;
     out.terminal = child.terminal;
+    out.block_back = child.block_back;
     return out;
   }
 

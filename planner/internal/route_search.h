@@ -37,6 +37,13 @@ struct RouteSearchOptions {
   /// Offsets a traversal may end at, metres to the left of the path (exact,
   /// so that routes are exactly representable).
   std::vector<Rational> offsets;
+  /// Lane blocks: from a stop, lanes along the path at offsets f apart,
+  /// flown forward and back in turn over this many f of arc length (the
+  /// paper's handcrafted device on tight curves, where traversals across fan
+  /// out), proposed where the block meets an arc of radius at most
+  /// `lane_block_max_radius`. Empty: none.
+  std::vector<double> lane_block_lengths = {};
+  double lane_block_max_radius = 0;
   /// How many complete routes to return, best first.
   std::size_t keep = 8;
   /// A plan whose progress (length flown against area covered) prices the
