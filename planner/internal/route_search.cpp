@@ -23,15 +23,21 @@ class SearchGeometry {
   SearchGeometry(const FloatPath& path, double w, double f) : path_(path), w_(w), f_(f) {}
 
   /// Largest end-to-end chord between the traversal lines at s and t.
-  double chord(double s, double t) const {
-    return std::max(distance(path_.point(s, -w_ / 2), path_.point(t, -w_ / 2)),
-                    distance(path_.point(s, w_ / 2), path_.point(t, w_ / 2)));
+  double chord(double s, double t) const { return band_chord(s, t, -w_ / 2, w_ / 2); }
+
+  /// The same for the part of the lines between offsets lo and hi.
+  double band_chord(double s, double t, double lo, double hi) const {
+    return std::max(distance(path_.point(s, lo), path_.point(t, lo)), distance(path_.point(s, hi), path_.point(t, hi)));
   }
 
   /// The largest t in (s, d] with chord(s, t) <= limit (d when the end is
   /// nearer): marched in steps below limit, then bisected.
-  double chord_position(double s, double limit) const {
+  double chord_position(double s, double limit) const { return band_chord_position(s, limit, -w_ / 2, w_ / 2); }
+
+  /// The same for the band between offsets lo and hi.
+  double band_chord_position(double s, double limit, double lo_edge, double hi_edge) const {
     const double d = path_.length(), step = limit / 16;
+    const auto chord = [&](double a, double b) { return band_chord(a, b, lo_edge, hi_edge); };
     double ok = s;
     while (true) {
       const double next = std::min(d, ok + step);
@@ -286,6 +292,7 @@ class Search {
       }
     }
     expand_lane_blocks(node, index, children, bound);
+    expand_band_blocks(node, index, children, bound);
   }
 
   /// Whether [a, b] meets an arc of radius at most the lane-block limit.
@@ -338,6 +345,62 @@ class Search {
           lane = static_cast<std::size_t>(next_lane);
           stops.push_back({here, lane});
         }
+      }
+    }
+  }
+
+  /// Band-then-lanes blocks from the node's last stop (s, b): traversals
+  /// across the band of offsets b, b +- f (a zigzag, each next one at outer
+  /// chord f on the band's edges) forward until s + L, then lanes over the
+  /// rest of the width toward the other side, back to s and forward again:
+  /// the band's points ahead are covered on the way out, the lanes' on the
+  /// way back (on a tight arc the outer band costs least as traversals, the
+  /// inner as lanes, or the other way round).
+  void expand_band_blocks(const Node& node, std::size_t index, std::vector<Child>& children, double bound) {
+    if (options_.lane_block_lengths.empty() || node.block_back) return;
+    const double s = node.stops.back().first, d = model_.path().length();
+    const std::size_t at = node.stops.back().second;
+    const double f = model_.f();
+    const long n = static_cast<long>(offsets_.size());
+    for (const int direction : {-1, 1}) {
+      const long far = static_cast<long>(at) + direction;  // the band's other edge
+      const long first_lane = far + direction;
+      if (far < 0 || far >= n || first_lane < 0 || first_lane >= n) continue;
+      const double b0 = offsets_[at], b1 = offsets_[far];
+      const double lo_edge = std::min(b0, b1) - f / 2, hi_edge = std::max(b0, b1) + f / 2;
+      for (const double factor : options_.lane_block_lengths) {
+        const double target = std::min(d, s + factor * f);
+        if (target <= s + f / 2 || !tight_arc_between(s, target)) continue;
+        std::vector<std::pair<double, std::size_t>> stops;
+        double here = s;
+        std::size_t side = at;
+        bool ok = true;
+        while (here < target - 1e-6) {
+          const double next = std::min(target, geometry_.band_chord_position(here, f * (1 - kChordMargin), lo_edge, hi_edge));
+          if (next <= here + 1e-6 || !geometry_.offset_allowed(here, next, offsets_[side])) {
+            ok = false;
+            break;
+          }
+          stops.push_back({next, side});
+          side = side == at ? static_cast<std::size_t>(far) : at;
+          stops.push_back({next, side});
+          here = next;
+        }
+        if (!ok) continue;
+        // Lanes over the rest, back to s first.
+        double lane_at = here;
+        for (long lane = first_lane; lane >= 0 && lane < n; lane += direction) {
+          if (!geometry_.offset_allowed(s, here, offsets_[lane])) {
+            ok = false;
+            break;
+          }
+          stops.push_back({lane_at, static_cast<std::size_t>(lane)});
+          lane_at = lane_at == here ? s : here;
+          stops.push_back({lane_at, static_cast<std::size_t>(lane)});
+        }
+        if (!ok) continue;
+        if (lane_at != here) stops.push_back({here, stops.back().second});  // back at s: fly on to the block's end
+        push_child(evaluate_stops(node, index, std::move(stops)), children, bound);
       }
     }
   }

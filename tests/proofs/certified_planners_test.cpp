@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <variant>
 
 namespace clm {
 namespace {
@@ -94,6 +95,21 @@ TEST_F(CertifiedPlanners, LeastSpeedBeatsClmCertifiedOnATightCurve) {
   EXPECT_LE(ours, theirs) << "least-speed " << to_exact_string(ours) << " vs clm-certified " << to_exact_string(theirs);
   EXPECT_TRUE(least_speed_->claims.fallback.empty()) << least_speed_->claims.fallback;
   EXPECT_FALSE(least_speed_->claims.searched.empty());
+}
+
+// The lane blocks (lanes along the curve flown forward and back) are what
+// least-speed's plan uses on this curve: it flies an arc clockwise on a left
+// turn (a lane back), and its certified least speed is below the 23.38 m/s
+// of the family without lane blocks (measured 2026-12-16; 21.16 with them).
+TEST_F(CertifiedPlanners, LeastSpeedFliesLaneBlocksOnATightCurve) {
+  const Scenario sc = curve_scenario(20);
+  std::size_t lanes_back = 0;
+  for (const auto& leg : least_speed_->legs) {
+    if (const auto* arc = std::get_if<ArcLeg>(&leg); arc != nullptr && !arc->ccw) ++lanes_back;
+  }
+  EXPECT_GE(lanes_back, 1u);
+  const Rational ours = certified_least_speed(sc, *least_speed_);
+  EXPECT_LE(ours, Rational(22)) << "least-speed " << to_exact_string(ours);
 }
 
 TEST_F(CertifiedPlanners, LowerBoundHoldsBelowEveryCertifiedSpeed) {
