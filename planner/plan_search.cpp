@@ -148,14 +148,29 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
   }
   const Plan reference = ClmCertifiedPlanner().plan(scenario);
   options.reference = float_legs_of(reference);
-  std::vector<approx::SearchedRoute> routes = approx::search_routes(coarse, scenario, options);
-  if (!routes.empty()) {
-    // Once more, priced by the best route found instead of clm-certified.
-    options.reference = approx::float_legs(coarse.path(), routes.front().route);
-    auto again = approx::search_routes(coarse, scenario, options);
-    routes.insert(routes.end(), again.begin(), again.end());
+  const auto search_twice = [&](approx::RouteSearchOptions o) {
+    std::vector<approx::SearchedRoute> found = approx::search_routes(coarse, scenario, o);
+    if (!found.empty()) {
+      // Once more, priced by the best route found instead of clm-certified.
+      o.reference = approx::float_legs(coarse.path(), found.front().route);
+      auto again = approx::search_routes(coarse, scenario, o);
+      found.insert(found.end(), again.begin(), again.end());
+    }
+    return found;
+  };
+  std::vector<approx::SearchedRoute> routes = search_twice(options);
+  // The beam without lane blocks too, where they were proposed: lane blocks
+  // crowd its beam, and on curves where they do not pay (r400) the search
+  // without them finds the better plans.
+  bool tight = false;
+  for (const auto& piece : coarse.path().pieces()) tight = tight || (piece.arc && piece.radius <= options.lane_block_max_radius);
+  std::vector<approx::SearchedRoute> plain_routes;
+  if (tight) {
+    approx::RouteSearchOptions plain = options;
+    plain.lane_block_lengths.clear();
+    plain_routes = search_twice(plain);
   }
-  out.summary.routes_kept = routes.size();
+  out.summary.routes_kept = routes.size() + plain_routes.size();
   out.summary.family =
       "staircase routes in path coordinates (traversals across the path at chosen positions, ending at offsets " +
       std::string(objective == approx::SearchObjective::timely_area ? "f/2" : "f") +
@@ -165,6 +180,11 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
       std::to_string(options.beam_width) + " on a " + std::to_string(static_cast<int>(std::lround(f * kSearchSpacing))) +
       " m sample grid, ranked on a " + std::to_string(static_cast<int>(std::lround(f * kRankingSpacing))) + " m grid";
   for (const auto& route : routes) {
+    const auto extended = approx::with_inner_edge_extensions(scenario.path, scenario.w, scenario.f, route.route);
+    out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended, name), v,
+                                          tight ? "route search, lane blocks" : "route search"));
+  }
+  for (const auto& route : plain_routes) {
     const auto extended = approx::with_inner_edge_extensions(scenario.path, scenario.w, scenario.f, route.route);
     out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended, name), v, "route search"));
   }
@@ -205,6 +225,18 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
     if (!seen) unique.push_back(std::move(c));
   }
   out.candidates = std::move(unique);
+  if (tight) {
+    // The model only guides (on r400 lane-block plans it ranked first were
+    // certified slower than the best plan without them): that one goes
+    // third at the latest, so that the certifier, which verifies the first
+    // few, always tries it.
+    const auto is_lane = [](const PlanCandidate& c) { return c.origin == "route search, lane blocks"; };
+    auto best_plain = std::find_if(out.candidates.begin(), out.candidates.end(), [&](const PlanCandidate& c) { return !is_lane(c); });
+    constexpr std::ptrdiff_t kThird = 2;
+    if (best_plain != out.candidates.end() && best_plain - out.candidates.begin() > kThird) {
+      std::rotate(out.candidates.begin() + kThird, best_plain, best_plain + 1);
+    }
+  }
   return out;
 }
 
