@@ -183,6 +183,7 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
     const auto extended = approx::with_inner_edge_extensions(scenario.path, scenario.w, scenario.f, route.route);
     out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended, name), v,
                                           tight ? "route search, lane blocks" : "route search"));
+    out.candidates.back().lane_blocks = tight;
   }
   for (const auto& route : plain_routes) {
     const auto extended = approx::with_inner_edge_extensions(scenario.path, scenario.w, scenario.f, route.route);
@@ -218,25 +219,20 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
       return a.estimated_coverage > b.estimated_coverage;
     });
   }
-  // Drop repeats (the second search often finds the first one's routes).
+  // Drop repeats (the second search often finds the first one's routes); a
+  // plan both searches found counts as one without lane blocks, so that the
+  // others are the candidates of the search without them, in its order.
   std::vector<PlanCandidate> unique;
   for (auto& c : out.candidates) {
-    const bool seen = std::any_of(unique.begin(), unique.end(), [&](const PlanCandidate& u) { return u.plan == c.plan; });
-    if (!seen) unique.push_back(std::move(c));
-  }
-  out.candidates = std::move(unique);
-  if (tight) {
-    // The model only guides (on r400 lane-block plans it ranked first were
-    // certified slower than the best plan without them): that one goes
-    // third at the latest, so that the certifier, which verifies the first
-    // few, always tries it.
-    const auto is_lane = [](const PlanCandidate& c) { return c.origin == "route search, lane blocks"; };
-    auto best_plain = std::find_if(out.candidates.begin(), out.candidates.end(), [&](const PlanCandidate& c) { return !is_lane(c); });
-    constexpr std::ptrdiff_t kThird = 2;
-    if (best_plain != out.candidates.end() && best_plain - out.candidates.begin() > kThird) {
-      std::rotate(out.candidates.begin() + kThird, best_plain, best_plain + 1);
+    const auto seen = std::find_if(unique.begin(), unique.end(), [&](const PlanCandidate& u) { return u.plan == c.plan; });
+    if (seen == unique.end()) {
+      unique.push_back(std::move(c));
+    } else if (!c.lane_blocks) {
+      seen->lane_blocks = false;
+      seen->origin = c.origin;
     }
   }
+  out.candidates = std::move(unique);
   return out;
 }
 

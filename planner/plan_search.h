@@ -28,6 +28,9 @@ struct PlanCandidate {
   /// How it was made ("route search", "clm-certified, first traversal half a
   /// footprint in", ...).
   std::string origin;
+  /// Made by the search with lane blocks (least-speed on tight curves); the
+  /// certifier verifies the first few of these and of the others apart.
+  bool lane_blocks = false;
 };
 
 /// What a search looked at, for the plan file.

@@ -6,6 +6,7 @@
 #include "proofs/min_speed.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace clm {
@@ -133,13 +134,20 @@ Plan LeastSpeedPlanner::plan(const Scenario& scenario) const {
   SpeedVerdict best_verdict;
   std::size_t verified = 0;
   std::string rejected;
+  // The candidates with lane blocks and the others are verified apart (the
+  // first few of each, each kind skipping what its own best already beats),
+  // so that lane blocks never cost a plan the search without them finds.
+  std::array<std::size_t, 2> verified_of{0, 0};
+  std::array<std::optional<Rational>, 2> best_of;
   for (const auto& c : search.candidates) {
     if (c.origin == "clm-certified") continue;
+    const std::size_t kind = c.lane_blocks ? 1 : 0;
     // The model never claims more than it sees; a candidate it already puts
     // above clm-certified's certified speed cannot win.
     if (base_verdict.complete_at && c.estimated_speed >= base_verdict.complete_at->convert_to<double>()) continue;
-    if (best_verdict.complete_at && c.estimated_speed >= best_verdict.complete_at->convert_to<double>()) continue;
-    if (verified == options_.max_candidates) break;
+    if (best_of[kind] && c.estimated_speed >= best_of[kind]->convert_to<double>()) continue;
+    if (verified_of[kind] == options_.max_candidates) continue;
+    ++verified_of[kind];
     ++verified;
     Plan plan = c.plan;
     SpeedVerdict v = certify_speed(scenario, corridor, plan, c.estimated_speed, options_, true);
@@ -147,6 +155,7 @@ Plan LeastSpeedPlanner::plan(const Scenario& scenario) const {
       rejected += (rejected.empty() ? "" : "; ") + std::string("candidate ") + std::to_string(verified) + ": " + v.reason;
       continue;
     }
+    if (!best_of[kind] || *v.complete_at < *best_of[kind]) best_of[kind] = v.complete_at;
     if (!best_verdict.complete_at || *v.complete_at < *best_verdict.complete_at) {
       best = std::move(plan);
       best_verdict = v;
