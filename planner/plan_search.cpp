@@ -18,6 +18,8 @@ namespace {
 /// of its routes, as fractions of f (4 m and 2 m at f = 100 m).
 constexpr double kSearchSpacing = 1.0 / 25;
 constexpr double kRankingSpacing = 1.0 / 50;
+/// Lane block lengths the least-speed search proposes, arc length in f.
+const std::vector<double> kLaneBlockLengths = {1.0, 1.5, 2.0, 3.0, 4.0};
 
 std::vector<approx::FloatLeg> float_legs_of(const Plan& plan) {
   std::vector<approx::FloatLeg> out;
@@ -139,23 +141,52 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
   options.v_uav = v;
   options.offsets = approx::default_offsets(scenario, objective == approx::SearchObjective::timely_area);
   if (objective == approx::SearchObjective::timely_area) options.skip_factors = {1.5, 2.0};
+  if (objective == approx::SearchObjective::least_speed) {
+    // Lane blocks on tight curves (radius at most w: the corridor there is
+    // (nearly) a half-disc and traversals across it fan out).
+    options.lane_block_lengths = kLaneBlockLengths;
+    options.lane_block_max_radius = scenario.w.convert_to<double>();
+  }
   const Plan reference = ClmCertifiedPlanner().plan(scenario);
   options.reference = float_legs_of(reference);
-  std::vector<approx::SearchedRoute> routes = approx::search_routes(coarse, scenario, options);
-  if (!routes.empty()) {
-    // Once more, priced by the best route found instead of clm-certified.
-    options.reference = approx::float_legs(coarse.path(), routes.front().route);
-    auto again = approx::search_routes(coarse, scenario, options);
-    routes.insert(routes.end(), again.begin(), again.end());
+  const auto search_twice = [&](approx::RouteSearchOptions o) {
+    std::vector<approx::SearchedRoute> found = approx::search_routes(coarse, scenario, o);
+    if (!found.empty()) {
+      // Once more, priced by the best route found instead of clm-certified.
+      o.reference = approx::float_legs(coarse.path(), found.front().route);
+      auto again = approx::search_routes(coarse, scenario, o);
+      found.insert(found.end(), again.begin(), again.end());
+    }
+    return found;
+  };
+  std::vector<approx::SearchedRoute> routes = search_twice(options);
+  // The beam without lane blocks too, where they were proposed: lane blocks
+  // crowd its beam, and on curves where they do not pay (r400) the search
+  // without them finds the better plans.
+  bool tight = false;
+  for (const auto& piece : coarse.path().pieces()) tight = tight || (piece.arc && piece.radius <= options.lane_block_max_radius);
+  std::vector<approx::SearchedRoute> plain_routes;
+  if (tight) {
+    approx::RouteSearchOptions plain = options;
+    plain.lane_block_lengths.clear();
+    plain_routes = search_twice(plain);
   }
-  out.summary.routes_kept = routes.size();
+  out.summary.routes_kept = routes.size() + plain_routes.size();
   out.summary.family =
       "staircase routes in path coordinates (traversals across the path at chosen positions, ending at offsets " +
       std::string(objective == approx::SearchObjective::timely_area ? "f/2" : "f") +
-      " apart, so partial traversals and narrower bands; transits and lanes along it), beam search of width " +
+      " apart, so partial traversals and narrower bands; transits and lanes along it" +
+      std::string(options.lane_block_lengths.empty() ? "" : "; lane blocks, forward and back, on arcs of radius at most w") +
+      "), beam search of width " +
       std::to_string(options.beam_width) + " on a " + std::to_string(static_cast<int>(std::lround(f * kSearchSpacing))) +
       " m sample grid, ranked on a " + std::to_string(static_cast<int>(std::lround(f * kRankingSpacing))) + " m grid";
   for (const auto& route : routes) {
+    const auto extended = approx::with_inner_edge_extensions(scenario.path, scenario.w, scenario.f, route.route);
+    out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended, name), v,
+                                          tight ? "route search, lane blocks" : "route search"));
+    out.candidates.back().lane_blocks = tight;
+  }
+  for (const auto& route : plain_routes) {
     const auto extended = approx::with_inner_edge_extensions(scenario.path, scenario.w, scenario.f, route.route);
     out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended, name), v, "route search"));
   }
@@ -189,11 +220,18 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
       return a.estimated_coverage > b.estimated_coverage;
     });
   }
-  // Drop repeats (the second search often finds the first one's routes).
+  // Drop repeats (the second search often finds the first one's routes); a
+  // plan both searches found counts as one without lane blocks, so that the
+  // others are the candidates of the search without them, in its order.
   std::vector<PlanCandidate> unique;
   for (auto& c : out.candidates) {
-    const bool seen = std::any_of(unique.begin(), unique.end(), [&](const PlanCandidate& u) { return u.plan == c.plan; });
-    if (!seen) unique.push_back(std::move(c));
+    const auto seen = std::find_if(unique.begin(), unique.end(), [&](const PlanCandidate& u) { return u.plan == c.plan; });
+    if (seen == unique.end()) {
+      unique.push_back(std::move(c));
+    } else if (!c.lane_blocks) {
+      seen->lane_blocks = false;
+      seen->origin = c.origin;
+    }
   }
   out.candidates = std::move(unique);
   return out;

@@ -25,15 +25,21 @@ class SearchGeometry {
   SearchGeometry(const FloatPath& path, double w, double f) : path_(path), w_(w), f_(f) {}
 
   /// Largest end-to-end chord between the traversal lines at s and t.
-  double chord(double s, double t) const {
-    return std::max(distance(path_.point(s, -w_ / 2), path_.point(t, -w_ / 2)),
-                    distance(path_.point(s, w_ / 2), path_.point(t, w_ / 2)));
+  double chord(double s, double t) const { return band_chord(s, t, -w_ / 2, w_ / 2); }
+
+  /// The same for the part of the lines between offsets lo and hi.
+  double band_chord(double s, double t, double lo, double hi) const {
+    return std::max(distance(path_.point(s, lo), path_.point(t, lo)), distance(path_.point(s, hi), path_.point(t, hi)));
   }
 
   /// The largest t in (s, d] with chord(s, t) <= limit (d when the end is
   /// nearer): marched in steps below limit, then bisected.
-  double chord_position(double s, double limit) const {
+  double chord_position(double s, double limit) const { return band_chord_position(s, limit, -w_ / 2, w_ / 2); }
+
+  /// The same for the band between offsets lo and hi.
+  double band_chord_position(double s, double limit, double lo_edge, double hi_edge) const {
     const double d = path_.length(), step = limit / 16;
+    const auto chord = [&](double a, double b) { return band_chord(a, b, lo_edge, hi_edge); };
     double ok = s;
     while (true) {
       const double next = std::min(d, ok + step);
@@ -98,12 +104,15 @@ struct Node {
   double covered_area = 0;    ///< area of the covered samples
   double score = 0;           ///< lower is better
   bool terminal = false;
+  bool block_back = false;    ///< ends with a lane block back at its start (none follows)
 };
 
-/// A child before it is materialised: its parent, its two new stops, what
-/// it covers first and its figures.
+/// A child before it is materialised: its parent, its new stops (the last
+/// one at arc length s and offset index `offset`), what it covers first and
+/// its figures.
 struct Child {
   std::size_t parent;
+  std::vector<std::pair<double, std::size_t>> stops;
   double s;
   std::size_t offset;
   std::vector<std::pair<std::size_t, float>> covered;
@@ -111,6 +120,7 @@ struct Child {
   std::size_t cursor, lost_cursor;
   double score;
   bool terminal;
+  bool block_back = false;
 };
 
 class Search {
@@ -283,19 +293,151 @@ class Search {
         children.push_back(std::move(child));
       }
     }
+    expand_lane_blocks(node, index, children, bound);
+    expand_band_blocks(node, index, children, bound);
+  }
+
+  /// Whether [a, b] meets an arc of radius at most the lane-block limit.
+  bool tight_arc_between(double a, double b) const {
+    for (const auto& piece : model_.path().pieces()) {
+      if (!piece.arc || piece.s0 + piece.length <= a || piece.s0 >= b) continue;
+      if (piece.radius <= options_.lane_block_max_radius) return true;
+    }
+    return false;
+  }
+
+  /// Lane blocks from the node's last stop (s, b): lanes at b, b +- f, ...
+  /// (k of them, toward the other side), alternately forward to s + L and
+  /// back to s, each joined to the next by a step across; a block with an
+  /// even count ends back at s, and then either stays there (the search
+  /// goes on from s, traversals covering what the lanes left) or flies its
+  /// last lane forward again to s + L (a transit, cheap when that lane is
+  /// the inner one of a tight arc).
+  void expand_lane_blocks(const Node& node, std::size_t index, std::vector<Child>& children, double bound) {
+    if (options_.lane_block_lengths.empty() || node.block_back) return;
+    const double s = node.stops.back().first, d = model_.path().length();
+    const std::size_t at = node.stops.back().second;
+    const double f = model_.f();
+    for (const double factor : options_.lane_block_lengths) {
+      const double end = std::min(d, s + factor * f);
+      if (end <= s + f / 2) continue;
+      if (!tight_arc_between(s, end)) continue;
+      for (const int direction : {-1, 1}) {
+        std::vector<std::pair<double, std::size_t>> stops;
+        std::size_t lane = at;
+        double here = s;
+        for (int k = 1;; ++k) {
+          if (!geometry_.offset_allowed(s, end, offsets_[lane])) break;
+          const double there = here == s ? end : s;
+          stops.push_back({there, lane});
+          here = there;
+          if (k >= 2) {
+            std::vector<std::pair<double, std::size_t>> block = stops;
+            if (here == s) {
+              auto closed = block;
+              closed.push_back({end, lane});
+              push_child(evaluate_stops(node, index, std::move(closed)), children, bound);
+            }
+            Child back = evaluate_stops(node, index, std::move(block));
+            back.block_back = here == s;
+            push_child(std::move(back), children, bound);
+          }
+          const long next_lane = static_cast<long>(lane) + direction;
+          if (next_lane < 0 || next_lane >= static_cast<long>(offsets_.size())) break;
+          lane = static_cast<std::size_t>(next_lane);
+          stops.push_back({here, lane});
+        }
+      }
+    }
+  }
+
+  /// Band-then-lanes blocks from the node's last stop (s, b): traversals
+  /// across the band of offsets b, b +- f (a zigzag, each next one at outer
+  /// chord f on the band's edges) forward until s + L, then lanes over the
+  /// rest of the width toward the other side, back to s and forward again:
+  /// the band's points ahead are covered on the way out, the lanes' on the
+  /// way back (on a tight arc the outer band costs least as traversals, the
+  /// inner as lanes, or the other way round).
+  void expand_band_blocks(const Node& node, std::size_t index, std::vector<Child>& children, double bound) {
+    if (options_.lane_block_lengths.empty() || node.block_back) return;
+    const double s = node.stops.back().first, d = model_.path().length();
+    const std::size_t at = node.stops.back().second;
+    const double f = model_.f();
+    const long n = static_cast<long>(offsets_.size());
+    for (const int direction : {-1, 1}) {
+      const long far = static_cast<long>(at) + direction;  // the band's other edge
+      const long first_lane = far + direction;
+      if (far < 0 || far >= n || first_lane < 0 || first_lane >= n) continue;
+      const double b0 = offsets_[at], b1 = offsets_[far];
+      const double lo_edge = std::min(b0, b1) - f / 2, hi_edge = std::max(b0, b1) + f / 2;
+      for (const double factor : options_.lane_block_lengths) {
+        const double target = std::min(d, s + factor * f);
+        if (target <= s + f / 2 || !tight_arc_between(s, target)) continue;
+        std::vector<std::pair<double, std::size_t>> stops;
+        double here = s;
+        std::size_t side = at;
+        bool ok = true;
+        while (here < target - 1e-6) {
+          const double next = std::min(target, geometry_.band_chord_position(here, f * (1 - kChordMargin), lo_edge, hi_edge));
+          if (next <= here + 1e-6 || !geometry_.offset_allowed(here, next, offsets_[side])) {
+            ok = false;
+            break;
+          }
+          stops.push_back({next, side});
+          side = side == at ? static_cast<std::size_t>(far) : at;
+          stops.push_back({next, side});
+          here = next;
+        }
+        if (!ok) continue;
+        // Lanes over the rest, back to s first.
+        double lane_at = here;
+        for (long lane = first_lane; lane >= 0 && lane < n; lane += direction) {
+          if (!geometry_.offset_allowed(s, here, offsets_[lane])) {
+            ok = false;
+            break;
+          }
+          stops.push_back({lane_at, static_cast<std::size_t>(lane)});
+          lane_at = lane_at == here ? s : here;
+          stops.push_back({lane_at, static_cast<std::size_t>(lane)});
+        }
+        if (!ok) continue;
+        if (lane_at != here) stops.push_back({here, stops.back().second});  // back at s: fly on to the block's end
+        push_child(evaluate_stops(node, index, std::move(stops)), children, bound);
+      }
+    }
+  }
+
+  void push_child(Child child, std::vector<Child>& children, double bound) {
+    if (options_.objective == SearchObjective::least_speed && child.score >= bound) return;
+    children.push_back(std::move(child));
   }
 
   /// The child that flies along to `next` and across to offset `to`.
   Child evaluate(const Node& node, std::size_t index, double next, std::size_t to, bool across_only) {
-    const double s = node.stops.back().first;
     const std::size_t at = node.stops.back().second;
+    std::vector<std::pair<double, std::size_t>> stops;
+    if (!across_only) stops.push_back({next, at});
+    stops.push_back({next, to});
+    return evaluate_stops(node, index, std::move(stops));
+  }
+
+  /// The child that flies through `stops` (each sharing its position or
+  /// its offset with the one before).
+  Child evaluate_stops(const Node& node, std::size_t index, std::vector<std::pair<double, std::size_t>> stops) {
     std::vector<FloatLeg> legs;
     const FloatPath& path = model_.path();
-    if (!across_only) {
-      legs = float_along(path, s, next, offsets_[at]);
+    auto [s, at] = node.stops.back();
+    for (const auto& [t, to] : stops) {
+      if (t != s) {
+        for (const auto& leg : float_along(path, s, t, offsets_[at])) legs.push_back(leg);
+      }
+      if (to != at) legs.push_back(line_leg(path.point(t, offsets_[at]), path.point(t, offsets_[to])));
+      s = t;
+      at = to;
     }
-    legs.push_back(line_leg(path.point(next, offsets_[at]), path.point(next, offsets_[to])));
-    Child child{index, next, to, model_.newly_covered(node.state, legs), node.state.flown, node.max_ratio,
+    const double next = s;
+    const std::size_t to = at;
+    Child child{index, std::move(stops), next, to, model_.newly_covered(node.state, legs), node.state.flown, node.max_ratio,
                 node.timely, node.lost, node.covered_area, node.cursor, node.lost_cursor, 0, false};
     for (const auto& leg : legs) child.flown += leg.length;
     const auto& samples = model_.samples();
@@ -365,8 +507,9 @@ class Search {
   Node materialise(const Node& parent, const Child& child) {
     Node out;
     out.stops = parent.stops;
-    if (out.stops.back().first != child.s) out.stops.push_back({child.s, out.stops.back().second});
-    out.stops.push_back({child.s, child.offset});
+    for (const auto& stop : child.stops) {
+      if (out.stops.back() != stop) out.stops.push_back(stop);
+    }
     out.state = parent.state;
     for (const auto& [k, d] : child.covered) out.state.distance[k] = d;
     out.state.flown = child.flown;
@@ -379,6 +522,7 @@ class Search {
     out.covered_area = child.covered_area;
     out.score = child.score;
     out.terminal = child.terminal;
+    out.block_back = child.block_back;
     return out;
   }
 
