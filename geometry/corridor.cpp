@@ -93,11 +93,8 @@ Box band_box(const Path& path, std::size_t piece, const Rational& from_at, const
       if (cross(u0, e) >= 0 && cross(e, u1) >= 0) points.push_back(c + outer * e);
     }
   }
-  Box box{points.front(), points.front()};
-  for (const auto& p : points) {
-    box.lo = {std::min(box.lo.x, p.x), std::min(box.lo.y, p.y)};
-    box.hi = {std::max(box.hi.x, p.x), std::max(box.hi.y, p.y)};
-  }
+  Box box = box_around(points.front(), points.front());
+  for (const auto& p : points) box = hull(box, box_around(p, p));
   return box;
 }
 
@@ -109,6 +106,12 @@ Corridor::Corridor(Path path, Rational w) : path_(std::move(path)), w_(std::move
     boxes_.push_back(sweep_box(path_, w_, i, 0, path_.at_limit(i)));
   }
   region_ = Region::join_all(pieces_);
+}
+
+Box Corridor::bounding_box() const {
+  Box box = boxes_.front();
+  for (const Box& b : boxes_) box = hull(box, b);
+  return box;
 }
 
 Region Corridor::span(const PathPosition& a, const PathPosition& b) const {

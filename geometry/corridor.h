@@ -2,6 +2,7 @@
 /// \file The corridor C of width w around a path and its prefixes
 /// A(s), as exact regions.
 
+#include "geometry/box.h"
 #include "geometry/path.h"
 #include "geometry/region.h"
 
@@ -9,34 +10,6 @@
 #include <vector>
 
 namespace clm {
-
-/// Axis-aligned box with exact corners.
-struct Box {
-  Point2 lo;
-  Point2 hi;
-  bool overlaps(const Box& other) const {
-    return lo.x <= other.hi.x && other.lo.x <= hi.x && lo.y <= other.hi.y && other.lo.y <= hi.y;
-  }
-  /// The box with every side moved out by d.
-  Box grown_by(const Rational& d) const { return {{lo.x - d, lo.y - d}, {hi.x + d, hi.y + d}}; }
-};
-
-/// Boxes around `box`, each a little larger than the one before. Parts of a
-/// union cut to one box all share its sides, and where three or more curves
-/// overlap on one line the aggregated join of CGAL 5.5.1 fails an assertion
-/// and corrupts the arrangement in a release build (CGAL pull request 7243,
-/// fixed later). Parts cut to distinct boxes share no side; what lies
-/// outside `box` must then not be read from the union.
-class DistinctBoxes {
- public:
-  explicit DistinctBoxes(const Box& box) : box_(box), step_((box.hi.x - box.lo.x + box.hi.y - box.lo.y) / 16384) {}
-  Box next() { return box_.grown_by(step_ * Rational(static_cast<long>(++count_))); }
-
- private:
-  Box box_;
-  Rational step_;
-  std::size_t count_ = 0;
-};
 
 /// The region swept by the traversal lines D(u) for u from `from_at` to
 /// `to_at` (from_at < to_at) on one piece: a rectangle on a line, an annular
@@ -76,6 +49,8 @@ class Corridor {
   const Region& piece_region(std::size_t i) const { return pieces_.at(i); }
   /// A box around it.
   const Box& piece_box(std::size_t i) const { return boxes_.at(i); }
+  /// A box around the whole corridor: nothing outside it can map any of C.
+  Box bounding_box() const;
   /// A(s): the union of D(u) for u from the path start to s.
   Region prefix(const PathPosition& s) const;
   /// The union of D(u) for u in [a, b].

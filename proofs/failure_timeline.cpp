@@ -1,5 +1,6 @@
 #include "proofs/failure_timeline.h"
 
+#include "proofs/plan_swaths.h"
 #include "proofs/spatial_verifier.h"
 
 #include <algorithm>
@@ -7,16 +8,6 @@
 namespace clm {
 
 namespace {
-
-/// A box around the whole corridor: legs elsewhere cannot map any of it.
-Box corridor_box(const Corridor& corridor) {
-  Box box = corridor.piece_box(0);
-  for (std::size_t i = 1; i < corridor.path().piece_count(); ++i) {
-    const Box& b = corridor.piece_box(i);
-    box = {{std::min(box.lo.x, b.lo.x), std::min(box.lo.y, b.lo.y)}, {std::max(box.hi.x, b.hi.x), std::max(box.hi.y, b.hi.y)}};
-  }
-  return box;
-}
 
 /// Rational bounds of the deadline's arc length over times in `time`.
 std::pair<Rational, Rational> deadline_range(const Scenario& scenario, const Interval& time) {
@@ -34,7 +25,7 @@ FailureArea failure_area_at(const Corridor& corridor, const Scenario& scenario, 
   // A(s_dl) from inside and outside (s_dl = min(d, ...): both clamp to the path).
   const Region expired_inside = corridor.prefix(position_at_most(path, s_lo));
   const Region expired_outside = corridor.prefix(position_at_least(path, s_hi));
-  const Box all = corridor_box(corridor);
+  const Box all = corridor.bounding_box();
   const Region mapped_inside = mapped.at_most(time.lo_rational(), all);
   const Region mapped_outside = mapped.containing(time.hi_rational(), all);
   FailureArea out;
@@ -46,8 +37,9 @@ FailureArea failure_area_at(const Corridor& corridor, const Scenario& scenario, 
 }
 
 std::vector<TimelineEvent> failure_timeline(const Corridor& corridor, const TeamPlan& team, const Scenario& scenario) {
-  const MappedAtTime mapped(team, scenario);
-  const Region mapped_final = mapped_region(team, scenario.f);
+  const PlanSwaths swaths(team, scenario.f);
+  const MappedAtTime mapped(team, scenario, swaths);
+  const Region mapped_final = swaths.joined();
   std::vector<PathPosition> traversals;
   for (const auto& plan : team.uavs) traversals.insert(traversals.end(), plan.traversals.begin(), plan.traversals.end());
   std::sort(traversals.begin(), traversals.end());

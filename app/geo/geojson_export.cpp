@@ -164,21 +164,11 @@ std::string geojson_text(const Scenario& scenario, const std::optional<GeoOrigin
       }
     }
   }
-  std::optional<MappedAtTime> mapped;
-  try {
-    mapped.emplace(team, scenario);
-  } catch (const UnrepresentableSwath& e) {
-    throw InputError("plan", std::string("cannot export the mapped area exactly: ") + e.what());
-  }
   const SpatialResult spatial = verify_spatial(corridor, team, scenario.f);
-  Box box = corridor.piece_box(0);
-  for (std::size_t i = 1; i < scenario.path.piece_count(); ++i) {
-    const Box& b = corridor.piece_box(i);
-    box.lo = {std::min(box.lo.x, b.lo.x), std::min(box.lo.y, b.lo.y)};
-    box.hi = {std::max(box.hi.x, b.hi.x), std::max(box.hi.y, b.hi.y)};
-  }
-  box = {{box.lo.x - 10 * scenario.f, box.lo.y - 10 * scenario.f}, {box.hi.x + 10 * scenario.f, box.hi.y + 10 * scenario.f}};
-  const Region gaps = corridor.region().minus(mapped->eventually(box));
+  if (!spatial.swaths) throw InputError("plan", "cannot export the mapped area exactly: " + spatial.reason);
+  const MappedAtTime mapped(team, scenario, *spatial.swaths);
+  const Box box = corridor.bounding_box().grown_by(10 * scenario.f);
+  const Region gaps = corridor.region().minus(mapped.eventually(box));
   if (!gaps.is_empty()) {
     features.push_back(feature(w.polygons(gaps), {{"kind", "gaps"}, {"area", interval_json(spatial.gap_area)}}));
   }
@@ -192,7 +182,7 @@ std::string geojson_text(const Scenario& scenario, const std::optional<GeoOrigin
                                 {"witness", point_json(g.witness)}}));
   }
   const Rational t0 = scenario.f / scenario.v_gv;
-  const Region mapped_now = mapped->at_most(t, box).intersected(corridor.region());
+  const Region mapped_now = mapped.at_most(t, box).intersected(corridor.region());
   const PathPosition deadline = position_at_most(scenario.path, std::max(Rational(0), Rational(scenario.v_gv * (t - t0))));
   const Region expired = corridor.prefix(deadline).minus(mapped_now);
   if (!expired.is_empty()) {

@@ -16,16 +16,6 @@ namespace {
 
 double to_double(const Rational& q) { return q.convert_to<double>(); }
 
-Box corridor_box(const Corridor& c) {
-  Box box = sweep_box(c.path(), c.w(), 0, 0, c.path().at_limit(0));
-  for (std::size_t i = 1; i < c.path().piece_count(); ++i) {
-    const Box b = sweep_box(c.path(), c.w(), i, 0, c.path().at_limit(i));
-    box.lo = {std::min(box.lo.x, b.lo.x), std::min(box.lo.y, b.lo.y)};
-    box.hi = {std::max(box.hi.x, b.hi.x), std::max(box.hi.y, b.hi.y)};
-  }
-  return box;
-}
-
 void draw_path(SvgCanvas& svg, const Path& path, double width) {
   for (std::size_t i = 0; i < path.piece_count(); ++i) {
     const Point2 a = path.junction(i).point, b = path.junction(i + 1).point;
@@ -63,19 +53,15 @@ void draw_plan(SvgCanvas& svg, const Plan& plan, double width, const char* colou
 std::string render_svg(const Scenario& scenario, const TeamPlan& plan, const Rational& t) {
   const Corridor corridor(scenario.path, scenario.w);
   const Rational t0 = scenario.f / scenario.v_gv;
-  std::optional<MappedAtTime> mapped;
-  try {
-    mapped.emplace(plan, scenario);
-  } catch (const UnrepresentableSwath& e) {
-    throw InputError("plan", std::string("cannot draw the mapped area exactly: ") + e.what());
-  }
-  const Box box = corridor_box(corridor);
-  const Box all{{box.lo.x - 10 * scenario.f, box.lo.y - 10 * scenario.f}, {box.hi.x + 10 * scenario.f, box.hi.y + 10 * scenario.f}};
-  const Region mapped_now = mapped->at_most(t, all).intersected(corridor.region());
+  const SpatialResult spatial = verify_spatial(corridor, plan, scenario.f);
+  if (!spatial.swaths) throw InputError("plan", "cannot draw the mapped area exactly: " + spatial.reason);
+  const MappedAtTime mapped(plan, scenario, *spatial.swaths);
+  const Box box = corridor.bounding_box();
+  const Box all = box.grown_by(10 * scenario.f);
+  const Region mapped_now = mapped.at_most(t, all).intersected(corridor.region());
   const PathPosition deadline = position_at_most(scenario.path, std::max(Rational(0), Rational(scenario.v_gv * (t - t0))));
   const Region failed = corridor.prefix(deadline).minus(mapped_now);
-  const SpatialResult spatial = verify_spatial(corridor, plan, scenario.f);
-  const Region gaps = corridor.region().minus(mapped->eventually(all));
+  const Region gaps = corridor.region().minus(mapped.eventually(all));
 
   SvgCanvas svg(to_double(box.lo.x), to_double(box.lo.y), to_double(box.hi.x), to_double(box.hi.y));
   const double span = std::max(to_double(box.hi.x - box.lo.x), to_double(box.hi.y - box.lo.y));
