@@ -166,6 +166,7 @@ add_library(clm_proofs
   proofs/plan_bounds.cpp
   proofs/min_separation.cpp
   proofs/worst_case.cpp
+  proofs/plan_swaths.cpp
   proofs/spatial_verifier.cpp
   proofs/mapped_at_time.cpp
   proofs/internal/local_jet.cpp
@@ -326,12 +327,14 @@ if(CLM_BUILD_TESTS)
     tests/proofs/team_planners_test.cpp
     tests/proofs/internal/local_jet_test.cpp
     tests/proofs/mapped_at_time_test.cpp
+    tests/proofs/plan_swaths_test.cpp
     tests/parallel/worker_process_test.cpp
     tests/app/io/json_document_test.cpp
     tests/app/io/scenario_reader_test.cpp
     tests/app/bad_input_test.cpp
     tests/app/plan_file_test.cpp
     tests/app/verify_command_test.cpp
+    tests/app/golden_report_test.cpp
     tests/app/sweep_command_test.cpp
     tests/app/sweep_plot_test.cpp
     tests/app/render_command_test.cpp
@@ -353,6 +356,7 @@ if(CLM_BUILD_TESTS)
       tests/proofs/failure_timeline_test.cpp
       tests/proofs/temporal_dense_grid_test.cpp
       tests/proofs/team_planners_test.cpp
+      tests/app/golden_report_test.cpp
       tests/support/first_cover_oracle.cpp
       tests/support/grid_estimate.cpp)
   endif()

@@ -62,7 +62,7 @@ MissionAttempt attempt(const Scenario& scenario, const TeamPlan& plan, const Rat
     models.push_back(geo::mission_model(back, scenario));
   }
   a.model = geo::team_mission_model(std::move(models), {});
-  a.spatial = geo::verify_mission(a.model, scenario, true).spatial;
+  a.spatial = geo::verify_mission(a.model, scenario, geo::MissionParts::spatial_only).spatial;
   const Corridor corridor(scenario.path, scenario.w);
   a.plan_spatial = verify_spatial(corridor, plan, scenario.f);
   return a;

@@ -134,7 +134,10 @@ int run_verify(const std::vector<std::string>& args, std::ostream& out) {
     // The missions' own verification (bracketed footprints), in the report's shape.
     report.corridor = check_area_lemma(Corridor(scenario.path, scenario.w));
     report.plan = team_bounds(plan, geo::model_scenario(missions->team, scenario));
-    geo::MissionVerification v = geo::verify_mission(missions->team, scenario, cl.flag("spatial-only"), options);
+    geo::MissionVerification v = geo::verify_mission(missions->team, scenario,
+                                                         cl.flag("spatial-only") ? geo::MissionParts::spatial_only
+                                                                                 : geo::MissionParts::spatial_and_temporal,
+                                                         options);
     report.spatial = std::move(v.spatial);
     report.temporal = std::move(v.temporal);
   } else {

@@ -66,7 +66,7 @@ Rational snap_tan_half(const Rational& degrees) {
   return t;
 }
 
-Rotation rotation_bracket(const Interval& angle, bool below, const Rational& tolerance) {
+Rotation rotation_bracket(const Interval& angle, AngleSide side, const Rational& tolerance) {
   // Quarter turns k (exact) plus a remainder r whose tan(r/2) lies in about
   // [-0.42, 1], where tan is tame; then a rational tan(r'/2) on the asked side.
   const Interval quarter = Interval::pi() / Interval(Rational(2));
@@ -78,7 +78,7 @@ Rotation rotation_bracket(const Interval& angle, bool below, const Rational& tol
   // by at most tolerance/2.
   const Interval t = tan(r / Interval(Rational(2)));
   const Rational step = tolerance / 4;
-  const Rational t_near = below ? simplest_rational_between(t.lo_rational() - step, t.lo_rational())
+  const Rational t_near = side == AngleSide::at_most ? simplest_rational_between(t.lo_rational() - step, t.lo_rational())
                                 : simplest_rational_between(t.hi_rational(), t.hi_rational() + step);
   return Rotation::quarter_turns(static_cast<int>(k % 4)) * Rotation::from_tan_half(t_near);
 }

@@ -44,10 +44,13 @@ Rational snap_tan_half(const Rational& degrees);
 /// snap_tan_half, so the result is within 1e-12 rad of the request.
 Rotation snap_heading(const Rational& degrees);
 
+/// Which side of an uncertain angle a bracketing rotation lies on.
+enum class AngleSide { at_most, at_least };
+
 /// A rational rotation by an angle within `tolerance` (radians, > 0) of every
-/// value in `angle` (>= 0), no more than all of them (`below`) or no less than
-/// all of them: for bracketing transcendental positions on arcs.
-Rotation rotation_bracket(const Interval& angle, bool below, const Rational& tolerance);
+/// value in `angle` (>= 0), no more than all of them (`at_most`) or no less
+/// than all of them: for bracketing transcendental positions on arcs.
+Rotation rotation_bracket(const Interval& angle, AngleSide side, const Rational& tolerance);
 
 /// Degrees to radians, certified.
 Interval degrees_to_radians(const Rational& degrees);

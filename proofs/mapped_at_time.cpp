@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 namespace clm {
 
@@ -16,24 +17,18 @@ namespace {
 
 Rational exact_length(const Vec2& v) { return *exact_sqrt(squared_length(v)); }
 
-Box grown(const Point2& a, const Point2& b, const Rational& margin) {
-  return {{std::min(a.x, b.x) - margin, std::min(a.y, b.y) - margin},
-          {std::max(a.x, b.x) + margin, std::max(a.y, b.y) + margin}};
-}
-
 /// A box around an arc leg's swath: the arc's ends and the axis-extreme
 /// points it passes, grown by f (the footprint reaches f / sqrt 2 from the
 /// UAV). Arcs over a half turn get the whole circle's box.
 Box arc_swath_box(const ArcLeg& arc, const Rational& radius, const Rational& f) {
   const Vec2 u0 = arc.ccw ? arc.from - arc.center : arc.to - arc.center;
   const Vec2 u1 = arc.ccw ? arc.to - arc.center : arc.from - arc.center;
-  if (cross(u0, u1) <= 0) return grown(arc.center, arc.center, radius + f);
-  Box box = grown(arc.from, arc.to, f);
+  if (cross(u0, u1) <= 0) return box_around(arc.center, arc.center, radius + f);
+  Box box = box_around(arc.from, arc.to, f);
   for (const Vec2& e : {Vec2{1, 0}, Vec2{0, 1}, Vec2{-1, 0}, Vec2{0, -1}}) {
     if (cross(u0, e) >= 0 && cross(e, u1) >= 0) {
-      const Box extreme = grown(arc.center + radius * e, arc.center + radius * e, f);
-      box = {{std::min(box.lo.x, extreme.lo.x), std::min(box.lo.y, extreme.lo.y)},
-             {std::max(box.hi.x, extreme.hi.x), std::max(box.hi.y, extreme.hi.y)}};
+      const Point2 extreme = arc.center + radius * e;
+      box = hull(box, box_around(extreme, extreme, f));
     }
   }
   return box;
@@ -50,7 +45,12 @@ Vec2 start_direction(const Leg& leg) {
 
 }  // namespace
 
-MappedAtTime::MappedAtTime(const TeamPlan& team, const Scenario& scenario) : f_(scenario.f), v_(scenario.v_uav) {
+MappedAtTime::MappedAtTime(const TeamPlan& team, const Scenario& scenario)
+    : MappedAtTime(team, scenario, PlanSwaths(team, scenario.f)) {}
+
+MappedAtTime::MappedAtTime(const TeamPlan& team, const Scenario& scenario, const PlanSwaths& swaths)
+    : f_(scenario.f), v_(scenario.v_uav) {
+  if (!swaths.built_for(team, f_)) throw std::invalid_argument("MappedAtTime: swaths built for another plan or footprint");
   std::vector<Region> starts;
   for (std::size_t j = 0; j < team.size(); ++j) {
     const Plan& plan = team.uavs[j];
@@ -60,24 +60,19 @@ MappedAtTime::MappedAtTime(const TeamPlan& team, const Scenario& scenario) : f_(
     for (std::size_t i = 0; i < plan.legs.size(); ++i) {
       const Leg& leg = plan.legs[i];
       if (std::holds_alternative<HoverLeg>(leg)) continue;
-      try {
-        if (const auto* line = std::get_if<LineLeg>(&leg)) {
-          legs_.push_back({leg, timeline.legs[i].start, timeline.legs[i].end, grown(line->from, line->to, f_),
-                           line_swath(line->from, line->to, f_), j});
-        } else {
-          const auto& arc = std::get<ArcLeg>(leg);
-          Region swath = arc_swath(arc.center, arc.from, arc.to, arc.ccw, f_);  // throws first on an irrational radius
-          const Rational radius = *exact_sqrt(squared_length(arc.from - arc.center));
-          legs_.push_back({leg, timeline.legs[i].start, timeline.legs[i].end, arc_swath_box(arc, radius, f_), std::move(swath), j});
-        }
-        if (!first_direction) first_direction = start_direction(leg);
-      } catch (const UnrepresentableSwath& e) {
-        throw UnrepresentableSwath(uav_field(team, j, "legs[" + std::to_string(i) + "]") + ": " + e.what());
+      Box box;
+      if (const auto* line = std::get_if<LineLeg>(&leg)) {
+        box = box_around(line->from, line->to, f_);
+      } else {
+        const auto& arc = std::get<ArcLeg>(leg);
+        box = arc_swath_box(arc, *exact_sqrt(squared_length(arc.from - arc.center)), f_);  // rational: its swath was built
       }
+      legs_.push_back({leg, timeline.legs[i].start, timeline.legs[i].end, box, swaths.of(j, i), j});
+      if (!first_direction) first_direction = start_direction(leg);
     }
     if (first_direction) {
       starts.push_back(footprint_square(plan.start, *first_direction, f_));
-      start_boxes_.push_back(grown(plan.start, plan.start, f_));  // the square reaches f / sqrt 2 from its centre
+      start_boxes_.push_back(box_around(plan.start, plan.start, f_));  // the square reaches f / sqrt 2 from its centre
     }
   }
   start_squares_ = Region::join_all(starts);
@@ -144,7 +139,7 @@ std::optional<Region> MappedAtTime::partial(const MovingLeg& m, const Rational& 
   const bool below = side == Bracket::inside;  // stop behind the true point
   if (const auto* line = std::get_if<LineLeg>(&m.leg)) {
     const Rational length = exact_length(line->to - line->from);
-    if (q >= length) return m.full;
+    if (q >= length) return *m.full;
     return line_swath(line->from, line->from + (q / length) * (line->to - line->from), f_);
   }
   const auto& arc = std::get<ArcLeg>(m.leg);
@@ -152,12 +147,12 @@ std::optional<Region> MappedAtTime::partial(const MovingLeg& m, const Rational& 
   const Interval total = arc_angle(arc);
   Rational angle = q / radius;
   if (below) {
-    if (angle >= total.hi_rational()) return m.full;
+    if (angle >= total.hi_rational()) return *m.full;
     angle = std::min(angle, total.lo_rational());  // never past the true end
   } else if (angle + tolerance::kArcBracketRadians >= total.lo_rational()) {
-    return m.full;
+    return *m.full;
   }
-  const Rotation r = rotation_bracket(Interval(angle), below, tolerance::kArcBracketRadians);
+  const Rotation r = rotation_bracket(Interval(angle), below ? AngleSide::at_most : AngleSide::at_least, tolerance::kArcBracketRadians);
   const Vec2 radial = (arc.ccw ? r : r.inverse()).apply(arc.from - arc.center);
   const Point2 stop = arc.center + radial;
   if (stop == arc.from) return std::nullopt;
@@ -194,7 +189,7 @@ Region MappedAtTime::eventually(const Box& box) const {
   DistinctBoxes near(box);
   std::vector<Region> parts = {start_square_within(box)};
   for (const MovingLeg* m : legs_near(box)) {
-    if (m->box.overlaps(box)) parts.push_back(m->full.intersected(box_region(near.next())));
+    if (m->box.overlaps(box)) parts.push_back(m->full->intersected(box_region(near.next())));
   }
   return Region::join_all(parts);
 }

@@ -10,8 +10,10 @@
 #include "planner/scenario.h"
 #include "planner/team_plan.h"
 #include "planner/timeline.h"
+#include "proofs/plan_swaths.h"
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -23,6 +25,9 @@ class MappedAtTime {
   /// UnrepresentableSwath (naming the leg) when a leg's swath is not exactly
   /// representable.
   MappedAtTime(const TeamPlan& team, const Scenario& scenario);
+  /// The same from swaths already built for this team at scenario.f
+  /// (std::invalid_argument when they were built for another plan).
+  MappedAtTime(const TeamPlan& team, const Scenario& scenario, const PlanSwaths& swaths);
 
   /// A region inside M(t), exact on the legs near `box` (others omitted).
   Region at_most(const Rational& t, const Box& box) const;
@@ -44,7 +49,7 @@ class MappedAtTime {
     Interval start;
     Interval end;
     Box box;
-    Region full;
+    std::shared_ptr<const Region> full;
     std::size_t uav = 0;
   };
   const std::vector<MovingLeg>& moving_legs() const { return legs_; }

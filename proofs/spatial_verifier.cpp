@@ -2,6 +2,7 @@
 
 #include "geometry/input_error.h"
 #include "geometry/swath.h"
+#include "proofs/plan_swaths.h"
 #include "planner/timeline.h"
 
 #include <algorithm>
@@ -53,24 +54,7 @@ std::optional<Interval> first_arc_length(const Corridor& corridor, const RegionF
   return std::nullopt;
 }
 
-Region mapped_region(const TeamPlan& team, const Rational& f) {
-  std::vector<Region> swaths;
-  for (std::size_t j = 0; j < team.size(); ++j) {
-    const Plan& plan = team.uavs[j];
-    for (std::size_t i = 0; i < plan.legs.size(); ++i) {
-      try {
-        if (const auto* line = std::get_if<LineLeg>(&plan.legs[i])) {
-          swaths.push_back(line_swath(line->from, line->to, f));
-        } else if (const auto* arc = std::get_if<ArcLeg>(&plan.legs[i])) {
-          swaths.push_back(arc_swath(arc->center, arc->from, arc->to, arc->ccw, f));
-        }
-      } catch (const UnrepresentableSwath& e) {
-        throw UnrepresentableSwath(uav_field(team, j, "legs[" + std::to_string(i) + "]") + ": " + e.what());
-      }
-    }
-  }
-  return Region::join_all(swaths);
-}
+Region mapped_region(const TeamPlan& team, const Rational& f) { return PlanSwaths(team, f).joined(); }
 
 SpatialResult verify_spatial(const Corridor& corridor, const TeamPlan& team, const Rational& f) {
   // A plan built in code has not been through a reader: a gap between two
@@ -78,14 +62,13 @@ SpatialResult verify_spatial(const Corridor& corridor, const TeamPlan& team, con
   if (f <= 0) throw InputError("f", "must be > 0");
   check_team_plan(team, corridor.path());
   SpatialResult out;
-  std::optional<Region> mapped;
   try {
-    mapped = mapped_region(team, f);
+    out.swaths = std::make_shared<const PlanSwaths>(team, f);
   } catch (const UnrepresentableSwath& e) {
     out.reason = std::string("swath not exactly representable: ") + e.what();
     return out;
   }
-  const Region uncovered = corridor.region().minus(*mapped);
+  const Region uncovered = corridor.region().minus(out.swaths->joined());
   out.gap_free = uncovered.is_empty() ? Certainty::yes : Certainty::no;
   out.gap_area = uncovered.area().value();
   for (const RegionFace& face : uncovered.faces()) {

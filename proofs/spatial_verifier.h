@@ -6,8 +6,10 @@
 #include "geometry/corridor.h"
 #include "planner/team_plan.h"
 #include "proofs/plan_bounds.h"
+#include "proofs/plan_swaths.h"
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +31,9 @@ struct SpatialResult {
   std::vector<Gap> gaps;
   /// Why the result is undecided (empty otherwise).
   std::string reason;
+  /// The swaths M was joined from (null when one is not exactly
+  /// representable), for the temporal verifier to reuse.
+  std::shared_ptr<const PlanSwaths> swaths;
 };
 
 /// M: the exact union of the swaths of every moving leg of every UAV

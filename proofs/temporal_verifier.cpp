@@ -33,7 +33,13 @@ TemporalResult verify_temporal(const Corridor& corridor, const TeamPlan& team, c
   }
   std::optional<MappedAtTime> mapped;
   try {
-    mapped.emplace(team, scenario);
+    // The spatial verifier's swaths when they are this plan's (min-speed
+    // verifies one plan at many speeds): built once per plan, not per call.
+    if (spatial.swaths && spatial.swaths->built_for(team, scenario.f)) {
+      mapped.emplace(team, scenario, *spatial.swaths);
+    } else {
+      mapped.emplace(team, scenario);
+    }
   } catch (const UnrepresentableSwath& e) {
     return nothing_known(corridor_area, spatial.gap_area, std::string("swath not exactly representable: ") + e.what());
   }

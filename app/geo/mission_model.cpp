@@ -151,7 +151,8 @@ MissionModel mission_model(const ReadMission& mission, const Scenario& scenario)
   return model;
 }
 
-Scenario model_scenario(const MissionModel& model, const Scenario& scenario, bool outer) {
+Scenario model_scenario(const MissionModel& model, const Scenario& scenario, ModelSide side) {
+  const bool outer = side == ModelSide::outer;
   Scenario out = scenario;
   out.v_uav = outer ? model.speed : Rational(model.speed * (1 - model.slower));
   out.f = outer ? Rational(scenario.f + 2 * model.epsilon) : Rational(scenario.f - 2 * model.epsilon);
@@ -182,22 +183,22 @@ TeamMissionModel team_mission_model(std::vector<MissionModel> uavs, const std::v
   return team;
 }
 
-Scenario model_scenario(const TeamMissionModel& team, const Scenario& scenario, bool outer) {
+Scenario model_scenario(const TeamMissionModel& team, const Scenario& scenario, ModelSide side) {
   MissionModel summary;
   summary.speed = team.speed;
   summary.epsilon = team.epsilon;
   summary.slower = team.slower;
-  Scenario out = model_scenario(summary, scenario, outer);
+  Scenario out = model_scenario(summary, scenario, side);
   out.uavs = team.plan.size();
   return out;
 }
 
-MissionVerification verify_mission(const MissionModel& model, const Scenario& scenario, bool spatial_only,
+MissionVerification verify_mission(const MissionModel& model, const Scenario& scenario, MissionParts parts,
                                    const TemporalOptions& options) {
-  return verify_mission(team_mission_model({model}, {"mission"}), scenario, spatial_only, options);
+  return verify_mission(team_mission_model({model}, {"mission"}), scenario, parts, options);
 }
 
-MissionVerification verify_mission(const TeamMissionModel& team, const Scenario& scenario, bool spatial_only,
+MissionVerification verify_mission(const TeamMissionModel& team, const Scenario& scenario, MissionParts parts,
                                    const TemporalOptions& options) {
   MissionVerification out;
   const Corridor corridor(scenario.path, scenario.w);
@@ -205,7 +206,7 @@ MissionVerification verify_mission(const TeamMissionModel& team, const Scenario&
   const SpatialResult inner_spatial = verify_spatial(corridor, team.plan, inner.f);
   out.spatial = inner_spatial;
   if (team.epsilon > 0 && inner_spatial.gap_free != Certainty::yes) {
-    const SpatialResult outer = verify_spatial(corridor, team.plan, model_scenario(team, scenario, true).f);
+    const SpatialResult outer = verify_spatial(corridor, team.plan, model_scenario(team, scenario, ModelSide::outer).f);
     if (outer.gap_free == Certainty::no) {
       out.spatial = outer;  // its gaps are certainly unmapped by the missions
       out.spatial.gap_area = hull(outer.gap_area, inner_spatial.gap_area);
@@ -217,7 +218,7 @@ MissionVerification verify_mission(const TeamMissionModel& team, const Scenario&
                            " m^2, the one 2e-6 m larger none: the mission's legs of irrational length leave it open";
     }
   }
-  if (spatial_only) return out;
+  if (parts == MissionParts::spatial_only) return out;
   if (team.timing_unmodelled) return out;
   TemporalResult t = verify_temporal(corridor, team.plan, inner, inner_spatial, options);
   if (team.epsilon > 0 && t.status != TemporalStatus::complete) {

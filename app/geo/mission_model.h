@@ -47,10 +47,14 @@ struct MissionModel {
 /// earlier than the mission leaves.
 MissionModel mission_model(const ReadMission& mission, const Scenario& scenario);
 
+/// The two models of a mission whose legs were rounded: `inner` maps no
+/// more than the mission and is never ahead of it, `outer` maps no less.
+enum class ModelSide { inner, outer };
+
 /// The scenario the model is verified in: the model's speed (1e-9 slower
 /// when bracketed), and the footprint f - 2 epsilon (f + 2 epsilon and the
-/// mission's speed when `outer`).
-Scenario model_scenario(const MissionModel& model, const Scenario& scenario, bool outer = false);
+/// mission's speed for the outer model).
+Scenario model_scenario(const MissionModel& model, const Scenario& scenario, ModelSide side = ModelSide::inner);
 
 /// A team's missions, UAV j flying uavs[j]. A team flies one speed (the
 /// verifier's v_uav), so every mission must fly the same; the team model
@@ -72,19 +76,22 @@ struct TeamMissionModel {
 TeamMissionModel team_mission_model(std::vector<MissionModel> uavs, const std::vector<std::string>& sources);
 
 /// model_scenario for the team (its common speed, margin and slow-down).
-Scenario model_scenario(const TeamMissionModel& team, const Scenario& scenario, bool outer = false);
+Scenario model_scenario(const TeamMissionModel& team, const Scenario& scenario, ModelSide side = ModelSide::inner);
 
 struct MissionVerification {
   SpatialResult spatial;
   std::optional<TemporalResult> temporal;
 };
 
-/// Spatial (and, unless `spatial_only`, temporal) verification of the
-/// missions, each result certified as described above.
-MissionVerification verify_mission(const TeamMissionModel& team, const Scenario& scenario, bool spatial_only,
+/// What verify_mission checks.
+enum class MissionParts { spatial_only, spatial_and_temporal };
+
+/// Spatial (and temporal, when asked) verification of the missions, each
+/// result certified as described above.
+MissionVerification verify_mission(const TeamMissionModel& team, const Scenario& scenario, MissionParts parts,
                                    const TemporalOptions& options = {});
 /// A team of one.
-MissionVerification verify_mission(const MissionModel& model, const Scenario& scenario, bool spatial_only,
+MissionVerification verify_mission(const MissionModel& model, const Scenario& scenario, MissionParts parts,
                                    const TemporalOptions& options = {});
 
 }  // namespace clm::geo

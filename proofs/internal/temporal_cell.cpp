@@ -100,7 +100,7 @@ std::pair<Region, Region> CellEvaluator::timely_brackets(std::size_t piece, cons
     const auto& m = *near_leg;
     if (!m.box.overlaps(box) || m.start.lo_rational() >= t_b || arc_swath_misses(m.leg, scenario_.f, box)) continue;
     if (m.end.hi_rational() <= t_a) {
-      inside.push_back(m.full.intersected(box_region(near.next())));
+      inside.push_back(m.full->intersected(box_region(near.next())));
       outside.push_back(inside.back());
       continue;
     }
@@ -112,8 +112,8 @@ std::pair<Region, Region> CellEvaluator::timely_brackets(std::size_t piece, cons
         inner.push_back(b.inner);
         outer.push_back(b.outer);
       }
-      inside.push_back(m.full.intersected(clip_box(near.next(), inner)));
-      outside.push_back(m.full.intersected(clip_box(near.next(), outer)));
+      inside.push_back(m.full->intersected(clip_box(near.next(), inner)));
+      outside.push_back(m.full->intersected(clip_box(near.next(), outer)));
     } else {
       if (auto flown = mapped_.flown_by(m, t_a, MappedAtTime::Bracket::inside)) inside.push_back(std::move(*flown));
       if (auto flown = mapped_.flown_by(m, t_b, MappedAtTime::Bracket::containing)) outside.push_back(std::move(*flown));

@@ -241,7 +241,7 @@ TEST(VerifyMission, ABracketedMissionIsNeverReportedFailedFromItsSmallerModel) {
     item.local = {x, y};
     mission.items.push_back(item);
   }
-  const geo::MissionVerification v = geo::verify_mission(geo::mission_model(mission, s), s, false);
+  const geo::MissionVerification v = geo::verify_mission(geo::mission_model(mission, s), s, geo::MissionParts::spatial_and_temporal);
   ASSERT_TRUE(v.temporal);
   EXPECT_EQ(v.temporal->status, TemporalStatus::undecided) << v.temporal->reason;
   EXPECT_FALSE(v.temporal->first_failure);
@@ -280,7 +280,7 @@ Certainty passes_gap_free(const Rational& f) {
   waypoint(0, 50), waypoint(1000, 50), waypoint(0, 150), waypoint(1000, 150);
   const geo::MissionModel model = geo::mission_model(mission, s);
   EXPECT_EQ(model.irrational_legs, 3u);
-  return geo::verify_mission(model, s, true).spatial.gap_free;
+  return geo::verify_mission(model, s, geo::MissionParts::spatial_only).spatial.gap_free;
 }
 
 TEST(VerifyMission, LegsOfIrrationalLengthAreBracketedBothWays) {

@@ -63,7 +63,7 @@ TEST(MappedAtTime, EventuallyIsTheWholePlansSwathsWithinTheBox) {
   const Scenario sc = {"r", random_path_in_p_of_length(5, 900, 200), 200, 50, 5, 40, 0, std::nullopt, "clm", Side::right};
   const MappedAtTime mapped(ClmCertifiedPlanner().plan(sc), sc);
   std::vector<Region> all = {mapped.start_square()};
-  for (const auto& m : mapped.moving_legs()) all.push_back(m.full);
+  for (const auto& m : mapped.moving_legs()) all.push_back(*m.full);
   const Region everything = Region::join_all(all);
   std::mt19937_64 rng(5);
   std::uniform_int_distribution<int> offset(-60, 60), half(1, 120);
