@@ -51,6 +51,38 @@ Rational inner_bulge(const Path& path, const Rational& w, PathPosition p, PathPo
   return out;
 }
 
+/// The positions where the inner edge on one side (the extreme offset
+/// `offset`) meets the plan's footprints edge on: across moves ending at
+/// that offset, and the ends of moves along it.
+std::vector<PathPosition> inner_anchors(const Route& route, const Rational& offset) {
+  std::vector<PathPosition> out;
+  for (std::size_t i = 0; i + 1 < route.stops.size(); ++i) {
+    const RouteStop &a = route.stops[i], &b = route.stops[i + 1];
+    if (a.at == b.at && a.offset != b.offset && (a.offset == offset || b.offset == offset)) out.push_back(a.at);
+    if (a.at != b.at && a.offset == offset && b.offset == offset) out.insert(out.end(), {a.at, b.at});
+  }
+  return out;
+}
+
+/// The bulge an across move's end at the extreme offset, at `here`, must
+/// cover toward its nearest anchors: its neighbours along the path, not in
+/// route order (a lane block flies back, so the traversal flown next may
+/// lie far ahead, and one flown long before may be beside it). On a
+/// monotone route these are its neighbours in route order.
+Rational anchored_bulge(const Path& path, const Rational& w, const std::vector<PathPosition>& anchors, const PathPosition& here,
+                        bool left) {
+  const PathPosition* before = nullptr;
+  const PathPosition* after = nullptr;
+  for (const auto& p : anchors) {
+    if (p < here && (!before || *before < p)) before = &p;
+    if (here < p && (!after || p < *after)) after = &p;
+  }
+  Rational e = 0;
+  if (before) e = std::max(e, inner_bulge(path, w, *before, here, left));
+  if (after) e = std::max(e, inner_bulge(path, w, here, *after, left));
+  return e;
+}
+
 }  // namespace
 
 Route with_inner_edge_extensions(const Path& path, const Rational& w, const Rational& f, const Route& route) {
@@ -60,43 +92,38 @@ Route with_inner_edge_extensions(const Path& path, const Rational& w, const Rati
   for (std::size_t i = 0; i + 1 < route.stops.size(); ++i) {
     if (route.stops[i].at == route.stops[i + 1].at && route.stops[i].offset != route.stops[i + 1].offset) across.push_back(i);
   }
+  const std::vector<PathPosition> left = inner_anchors(route, extreme), right = inner_anchors(route, -extreme);
   const auto extension = [&](std::size_t k, const Rational& offset) -> Rational {
     if (offset != extreme && offset != -extreme) return 0;
-    const PathPosition& here = route.stops[across[k]].at;
-    Rational e = 0;
-    if (k > 0) e = std::max(e, inner_bulge(path, w, route.stops[across[k - 1]].at, here, offset > 0));
-    if (k + 1 < across.size()) e = std::max(e, inner_bulge(path, w, here, route.stops[across[k + 1]].at, offset > 0));
-    return e;
+    return anchored_bulge(path, w, offset > 0 ? left : right, route.stops[across[k]].at, offset > 0);
   };
+  // Each across move's extension at its end is flown on arriving there, so
+  // that consecutive across moves (a step between lanes, then a traversal)
+  // each get theirs.
   Route out;
   std::size_t k = 0;
+  Rational due = 0;  // beyond the stop arrived at, signed
   for (std::size_t i = 0; i < route.stops.size(); ++i) {
     const RouteStop& stop = route.stops[i];
-    const bool starts_across = k < across.size() && across[k] == i;
-    if (starts_across) {
+    if (due != 0) {
+      RouteStop beyond = stop;
+      beyond.offset = stop.offset + due;
+      out.stops.push_back(beyond);
+      due = 0;
+    }
+    out.stops.push_back(stop);
+    if (k < across.size() && across[k] == i) {
       const RouteStop& end = route.stops[i + 1];
       const Rational sign_from = stop.offset > end.offset ? 1 : -1;
-      out.stops.push_back(stop);
       const Rational e_from = extension(k, stop.offset);
       if (e_from > 0) {
         RouteStop beyond = stop;
         beyond.offset = stop.offset + sign_from * e_from;
         out.stops.push_back(beyond);
       }
-      const Rational e_to = extension(k, end.offset);
-      RouteStop to = end;
-      if (e_to > 0) {
-        to.offset = end.offset - sign_from * e_to;
-        out.stops.push_back(to);
-        out.stops.push_back(end);
-      } else {
-        out.stops.push_back(end);
-      }
+      due = -sign_from * extension(k, end.offset);
       ++k;
-      ++i;  // the across move's end is pushed
-      continue;
     }
-    out.stops.push_back(stop);
   }
   // Drop repeated stops (a route may end with an across move).
   Route clean;

@@ -55,6 +55,10 @@ std::vector<FloatLeg> float_along(const FloatPath& path, double from, double to,
 /// e = a (1 - cos(dphi)), the largest over the arc parts of its two
 /// neighbouring intervals (a = R - w/2 > 0 the inner edge radius, dphi the
 /// angle of the arc part in the interval, both exact): out and back again.
+/// The neighbours are the nearest positions along the path where another
+/// across move ends at that offset or a move along it starts or ends (on a
+/// monotone route, the traversals before and after; a lane block flies
+/// back, so there the nearest may be flown long before or after).
 /// Between two traversals the inner edge bulges below a rectangle's inner
 /// side by a (1 - cos psi) at angle psi from it, and psi <= dphi for every
 /// inner-edge point either neighbour reaches tangentially (the inner
