@@ -314,6 +314,7 @@ if(CLM_BUILD_TESTS)
     tests/geometry/half_plane_test.cpp
     tests/planner/timeline_test.cpp
     tests/planner/clm_planner_test.cpp
+    tests/planner/route_test.cpp
     tests/proofs/worst_case_test.cpp
     tests/proofs/spatial_verifier_test.cpp
     tests/proofs/temporal_verifier_test.cpp
