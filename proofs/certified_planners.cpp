@@ -158,6 +158,14 @@ Plan LeastSpeedPlanner::plan(const Scenario& scenario) const {
   // so that lane blocks never cost a plan the search without them finds.
   std::array<std::size_t, 2> verified_of{0, 0};
   std::array<std::optional<Rational>, 2> best_of;
+  // The beam keeps near-twins (the same plan but for a stop a centimetre
+  // off): a candidate the model prices exactly like one already verified
+  // almost always certifies alike, so its slot goes to the next different one.
+  std::array<std::vector<double>, 2> estimates_of;
+  const auto twin = [&](std::size_t kind, double estimate) {
+    return std::any_of(estimates_of[kind].begin(), estimates_of[kind].end(),
+                       [&](double e) { return std::abs(e - estimate) <= 1e-9 * estimate; });
+  };
   for (const auto& c : search.candidates) {
     if (c.origin == "clm-certified") continue;
     const std::size_t kind = c.lane_blocks ? 1 : 0;
@@ -165,8 +173,9 @@ Plan LeastSpeedPlanner::plan(const Scenario& scenario) const {
     // above clm-certified's certified speed cannot win.
     if (base_verdict.complete_at && c.estimated_speed >= base_verdict.complete_at->convert_to<double>()) continue;
     if (best_of[kind] && c.estimated_speed >= best_of[kind]->convert_to<double>()) continue;
-    if (verified_of[kind] == options_.max_candidates) continue;
+    if (verified_of[kind] == options_.max_candidates || twin(kind, c.estimated_speed)) continue;
     ++verified_of[kind];
+    estimates_of[kind].push_back(c.estimated_speed);
     ++verified;
     Plan plan = c.plan;
     SpeedVerdict v = certify_speed(scenario, corridor, plan, c.estimated_speed, options_, GapRepair::on);
