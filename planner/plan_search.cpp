@@ -24,6 +24,10 @@ const std::vector<double> kLaneBlockLengths = {1.0, 1.5, 2.0, 3.0, 4.0};
 /// r400's best route by the model is 25.21 m/s at width 64, 24.75 at 96;
 /// r200's 23.79 at 64, 23.91 at 96, 25.16 at 48.
 const std::vector<std::size_t> kLaneBlockBeamWidths = {96};
+/// ... on paths with at most this many such arcs: on worst_alternating (24)
+/// and worst_alternating_chord (40) the wider beam found nothing better and
+/// cost 9 and 94 s of CPU.
+constexpr std::size_t kWideBeamMaxTightArcs = 4;
 
 std::vector<approx::FloatLeg> float_legs_of(const Plan& plan) {
   std::vector<approx::FloatLeg> out;
@@ -164,12 +168,13 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
     return found;
   };
   std::vector<approx::SearchedRoute> routes = search_twice(options);
-  bool tight = false;
-  for (const auto& piece : coarse.path().pieces()) tight = tight || (piece.arc && piece.radius <= options.lane_block_max_radius);
+  std::size_t tight_arcs = 0;
+  for (const auto& piece : coarse.path().pieces()) tight_arcs += piece.arc && piece.radius <= options.lane_block_max_radius;
+  const bool tight = tight_arcs > 0, wide = tight && tight_arcs <= kWideBeamMaxTightArcs;
   // Where lane blocks are proposed the beam runs at more widths, its routes
   // ranked together by the model: it is not monotone in its width.
   for (const std::size_t width : kLaneBlockBeamWidths) {
-    if (!tight || width == options.beam_width) continue;
+    if (!wide || width == options.beam_width) continue;
     approx::RouteSearchOptions wider = options;
     wider.beam_width = width;
     auto more = search_twice(wider);
@@ -185,10 +190,10 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
     plain_routes = search_twice(plain);
   }
   out.summary.routes_kept = routes.size() + plain_routes.size();
-  const auto widths_text = [](bool tight) {
+  const auto widths_text = [](bool wider) {
     std::string text;
     for (const std::size_t width : kLaneBlockBeamWidths) text += (text.empty() ? "" : ", ") + std::to_string(width);
-    return tight && !text.empty() ? " (and " + text + " with lane blocks)" : std::string();
+    return wider && !text.empty() ? " (and " + text + " with lane blocks)" : std::string();
   };
   out.summary.family =
       "staircase routes in path coordinates (traversals across the path at chosen positions, ending at offsets " +
@@ -196,7 +201,7 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
       " apart, so partial traversals and narrower bands; transits and lanes along it" +
       std::string(options.lane_block_lengths.empty() ? "" : "; lane blocks, forward and back, on arcs of radius at most w") +
       "), beam search of width " +
-      std::to_string(options.beam_width) + widths_text(tight) + " on a " + std::to_string(static_cast<int>(std::lround(f * kSearchSpacing))) +
+      std::to_string(options.beam_width) + widths_text(wide) + " on a " + std::to_string(static_cast<int>(std::lround(f * kSearchSpacing))) +
       " m sample grid, ranked on a " + std::to_string(static_cast<int>(std::lround(f * kRankingSpacing))) + " m grid";
   for (const auto& route : routes) {
     const auto extended = approx::with_inner_edge_extensions(scenario.path, scenario.w, scenario.f, route.route);
