@@ -152,6 +152,7 @@ add_library(clm_planner
   planner/team_planner.cpp
   planner/plan_search.cpp
   planner/team_search.cpp
+  planner/lane_route_search.cpp
   planner/internal/float_geometry.cpp
   planner/internal/cover_model.cpp
   planner/internal/route.cpp

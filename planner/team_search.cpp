@@ -3,6 +3,7 @@
 #include "geometry/input_error.h"
 #include "geometry/tolerances.h"
 #include "planner/internal/cover_model.h"
+#include "planner/lane_route_search.h"
 #include "planner/team_planner.h"
 
 #include <algorithm>
@@ -103,6 +104,39 @@ TeamCandidate descend(const approx::CoverModel& model, const Scenario& scenario,
   return best;
 }
 
+/// Routes searched per lane that each lane's team tries: its best few.
+constexpr std::size_t kLaneRoutes = 3;
+
+/// Teams whose lanes (between `edges`) fly the route search's plans of
+/// their own lane: every lane's best together, and each lane's runners-up
+/// with the others' best (a lane no wider than f: its centre pass).
+std::vector<TeamCandidate> lane_route_teams(const approx::CoverModel& model, const Scenario& scenario,
+                                            const std::vector<Rational>& edges, const Objective& objective,
+                                            const std::string& name, const std::string& how) {
+  std::vector<std::vector<Plan>> options;
+  for (std::size_t j = 0; j + 1 < edges.size(); ++j) {
+    const OffsetBand lane{edges[j], edges[j + 1]};
+    std::vector<Plan> mine;
+    for (auto& p : lane_route_plans(scenario, lane, kLaneRoutes, name)) mine.push_back(std::move(p.plan));
+    if (mine.empty()) mine.push_back(lane_plan(scenario, lane, true, name));
+    options.push_back(std::move(mine));
+  }
+  const auto team_of = [&](std::size_t lane, std::size_t rank) {
+    std::vector<Plan> plans;
+    for (std::size_t j = 0; j < options.size(); ++j) plans.push_back(options[j][j == lane ? rank : 0]);
+    return TeamPlan(std::move(plans), name);
+  };
+  const std::string origin = how + ", route search in each lane, " + edges_text(edges);
+  std::vector<TeamCandidate> out = {evaluate(model, team_of(0, 0), objective, origin)};
+  for (std::size_t j = 0; j < options.size(); ++j) {
+    for (std::size_t rank = 1; rank < options[j].size(); ++rank) {
+      out.push_back(evaluate(model, team_of(j, rank), objective, origin + " (lane " + std::to_string(j + 1) + "'s route " +
+                                                                      std::to_string(rank + 1) + ")"));
+    }
+  }
+  return out;
+}
+
 TeamSearchResult search(const Scenario& scenario, const Objective& objective, const std::string& name) {
   TeamSearchResult out;
   if (scenario.horizon || scenario.uavs < 2) return out;
@@ -114,6 +148,12 @@ TeamSearchResult search(const Scenario& scenario, const Objective& objective, co
     out.candidates.push_back(lanes(model, scenario, balanced, certified, objective, name, "balanced lanes"));
     out.candidates.push_back(descend(model, scenario, equal, certified, objective, name, "lanes by descent from equal lanes"));
     out.candidates.push_back(descend(model, scenario, balanced, certified, objective, name, "lanes by descent from balanced lanes"));
+  }
+  if (!objective.coverage) {
+    for (const auto& [edges, how] : {std::make_pair(equal, "equal lanes"), std::make_pair(balanced, "balanced lanes")}) {
+      if (how != std::string("equal lanes") && edges == equal) continue;  // searched already
+      for (auto& c : lane_route_teams(model, scenario, edges, objective, name, how)) out.candidates.push_back(std::move(c));
+    }
   }
   try {
     out.candidates.push_back(evaluate(model, interleaved_team(scenario, name), objective, "clm-certified's traversals interleaved"));

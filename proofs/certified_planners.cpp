@@ -319,8 +319,14 @@ SpatialResult verify_team_with_repairs(const Scenario& scenario, const Corridor&
 
 /// Candidates are verified family by family, the best few of each: plain
 /// lanes (Algorithm 1, gaps repaired) often promise more than their repairs
-/// keep, and must not crowd out the gap-free families.
-std::size_t family_of(const TeamCandidate& c) { return c.origin.find("Algorithm 1") != std::string::npos ? 1 : 0; }
+/// keep, and must not crowd out the gap-free families; the route search's
+/// lanes (gaps repaired too) are a family of their own, so that they cost
+/// the others nothing.
+constexpr std::size_t kTeamFamilies = 3;
+std::size_t family_of(const TeamCandidate& c) {
+  if (c.origin.find("route search in each lane") != std::string::npos) return 2;
+  return c.origin.find("Algorithm 1") != std::string::npos ? 1 : 0;
+}
 
 void append_reason(std::string& text, std::size_t candidate, const std::string& reason) {
   text += (text.empty() ? "" : "; ") + std::string("candidate ") + std::to_string(candidate) + ": " + reason;
@@ -335,7 +341,8 @@ TeamPlan LeastSpeedPlanner::plan_team(const Scenario& scenario) const {
   if (search.candidates.empty()) search = named_team(scenario, name());
   std::optional<TeamCandidate> best;
   SpeedVerdict best_verdict;
-  std::size_t verified = 0, per_family[2] = {0, 0};
+  std::array<std::size_t, kTeamFamilies> per_family{};
+  std::size_t verified = 0;
   std::string rejected;
   for (const auto& c : search.candidates) {
     if (best_verdict.complete_at && c.estimated_speed >= best_verdict.complete_at->convert_to<double>()) continue;
@@ -376,7 +383,8 @@ TeamPlan MaxCoveragePlanner::plan_team(const Scenario& scenario) const {
   if (search.candidates.empty()) search = named_team(scenario, name());
   std::optional<TeamCandidate> best;
   CoverageVerdict best_verdict;
-  std::size_t verified = 0, per_family[2] = {0, 0};
+  std::array<std::size_t, kTeamFamilies> per_family{};
+  std::size_t verified = 0;
   std::string rejected;
   for (const auto& c : search.candidates) {
     if (best_verdict.percent && c.estimated_coverage <= best_verdict.percent->first.convert_to<double>()) continue;

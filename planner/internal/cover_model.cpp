@@ -15,21 +15,26 @@ constexpr double kCellsPerFootprint = 5;
 }  // namespace
 
 CoverModel::CoverModel(const Scenario& scenario, double spacing)
+    : CoverModel(scenario, spacing, -to_double(scenario.w) / 2, to_double(scenario.w) / 2) {}
+
+CoverModel::CoverModel(const Scenario& scenario, double spacing, double lo, double hi)
     : path_(scenario.path, to_double(scenario.w)),
       w_(to_double(scenario.w)),
       f_(to_double(scenario.f)),
       v_gv_(to_double(scenario.v_gv)),
-      t0_(to_double(scenario.f / scenario.v_gv)) {
+      t0_(to_double(scenario.f / scenario.v_gv)),
+      lo_(lo),
+      hi_(hi) {
   const double d = path_.length();
   const std::size_t ns = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(d / spacing)));
-  const std::size_t na = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(w_ / spacing)));
-  const double hs = d / ns, ha = w_ / na;
+  const std::size_t na = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil((hi - lo) / spacing)));
+  const double hs = d / ns, ha = (hi - lo) / na;
   double lx = 1e300, ly = 1e300, hx = -1e300, hy = -1e300;
   for (std::size_t i = 0; i < ns; ++i) {
     const double s = (i + 0.5) * hs;
     const double kappa = path_.curvature(s);
     for (std::size_t j = 0; j < na; ++j) {
-      const double a = -w_ / 2 + (j + 0.5) * ha;
+      const double a = lo + (j + 0.5) * ha;
       Sample sample;
       sample.point = path_.point(s, a);
       // On overlapping corridors s*(x) may lie before s.

@@ -38,11 +38,17 @@ class CoverModel {
 
   /// Samples on a grid of `spacing` metres in path coordinates (s, offset).
   CoverModel(const Scenario& scenario, double spacing);
+  /// The same over the band of offsets [lo, hi] only (one UAV's lane of a
+  /// team: a lane's search needs only its own points covered).
+  CoverModel(const Scenario& scenario, double spacing, double lo, double hi);
 
   const FloatPath& path() const { return path_; }
   const std::vector<Sample>& samples() const { return samples_; }
   double f() const { return f_; }
   double w() const { return w_; }
+  /// The band the samples fill: -w/2 and w/2 unless a lane's.
+  double lo() const { return lo_; }
+  double hi() const { return hi_; }
   double v_gv() const { return v_gv_; }
   double t0() const { return t0_; }
   double corridor_area() const { return area_; }
@@ -75,6 +81,7 @@ class CoverModel {
 
   FloatPath path_;
   double w_, f_, v_gv_, t0_;
+  double lo_, hi_;
   double area_ = 0;
   std::vector<Sample> samples_;
   std::vector<std::size_t> by_expiry_;

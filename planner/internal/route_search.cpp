@@ -19,13 +19,15 @@ constexpr double kChordMargin = 2e-4;
 
 double distance(const XY& a, const XY& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
-/// Path geometry the search needs, in doubles.
+/// Path geometry the search needs, in doubles, over the band of offsets
+/// [lo, hi] the model samples (the corridor, or one UAV's lane).
 class SearchGeometry {
  public:
-  SearchGeometry(const FloatPath& path, double w, double f) : path_(path), w_(w), f_(f) {}
+  SearchGeometry(const FloatPath& path, double lo, double hi, double f) : path_(path), lo_(lo), hi_(hi), f_(f) {}
+  explicit SearchGeometry(const CoverModel& model) : SearchGeometry(model.path(), model.lo(), model.hi(), model.f()) {}
 
   /// Largest end-to-end chord between the traversal lines at s and t.
-  double chord(double s, double t) const { return band_chord(s, t, -w_ / 2, w_ / 2); }
+  double chord(double s, double t) const { return band_chord(s, t, lo_, hi_); }
 
   /// The same for the part of the lines between offsets lo and hi.
   double band_chord(double s, double t, double lo, double hi) const {
@@ -34,7 +36,7 @@ class SearchGeometry {
 
   /// The largest t in (s, d] with chord(s, t) <= limit (d when the end is
   /// nearer): marched in steps below limit, then bisected.
-  double chord_position(double s, double limit) const { return band_chord_position(s, limit, -w_ / 2, w_ / 2); }
+  double chord_position(double s, double limit) const { return band_chord_position(s, limit, lo_, hi_); }
 
   /// The same for the band between offsets lo and hi.
   double band_chord_position(double s, double limit, double lo_edge, double hi_edge) const {
@@ -89,7 +91,7 @@ class SearchGeometry {
 
  private:
   const FloatPath& path_;
-  double w_, f_;
+  double lo_, hi_, f_;
 };
 
 /// A route prefix: stops (arc length, offset index) and its cover state.
@@ -129,7 +131,7 @@ class Search {
       : model_(model),
         scenario_(scenario),
         options_(options),
-        geometry_(model.path(), model.w(), model.f()),
+        geometry_(model),
         marks_(model.samples().size(), 0) {
     for (const auto& q : options_.offsets) offsets_.push_back(q.convert_to<double>());
     end_cover_ = geometry_.end_cover_position();
@@ -570,7 +572,7 @@ std::vector<SearchedRoute> search_routes(const CoverModel& model, const Scenario
 namespace {
 
 std::vector<double> conformal_positions(const CoverModel& model, bool junctions) {
-  const SearchGeometry geometry(model.path(), model.w(), model.f());
+  const SearchGeometry geometry(model);
   const double f = model.f(), end_cover = geometry.end_cover_position();
   std::vector<double> breaks;
   const auto& pieces = model.path().pieces();
