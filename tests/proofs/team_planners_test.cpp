@@ -7,6 +7,7 @@
 #include "app/io/plan_io.h"
 #include "planner/team_planner.h"
 #include "proofs/certified_planners.h"
+#include "proofs/min_separation.h"
 #include "proofs/min_speed.h"
 #include "proofs/spatial_verifier.h"
 #include "proofs/temporal_verifier.h"
@@ -21,6 +22,17 @@ namespace {
 Scenario team_curve(const Rational& v_uav) {
   Path path({0, 0}, {1, 0}, {LinePiece{300}, ArcPiece{200, Turn::left, Rational(1, 2), std::nullopt}, LinePiece{300}});
   Scenario sc{"curve", std::move(path), 400, 100, 5, v_uav};
+  sc.uavs = 2;
+  return sc;
+}
+
+/// Four arcs of radius w/2 turning alternately (a short worst_alternating):
+/// each lane of two is the outer one every other arc, where fixed lanes'
+/// lawn mowers lose most.
+Scenario alternating_arcs() {
+  std::vector<Piece> pieces;
+  for (int k = 0; k < 4; ++k) pieces.push_back(ArcPiece{200, k % 2 == 0 ? Turn::right : Turn::left, Rational(1, 8), std::nullopt});
+  Scenario sc{"alternating", Path({0, 0}, {1, 0}, std::move(pieces)), 400, 100, 5, 20};
   sc.uavs = 2;
   return sc;
 }
@@ -85,6 +97,27 @@ TEST_F(TeamSearchPlanners, TeamClaimsSurviveThePlanFile) {
   EXPECT_EQ(*back.claims.complete_at, *least_speed_->claims.complete_at);
   EXPECT_EQ(back.claims.best, least_speed_->claims.best);
   EXPECT_EQ(back.claims.searched, least_speed_->claims.searched);
+}
+
+// The route search within each lane (its thin gaps repaired by the
+// certifier): the team least-speed returns is certified again here, beats
+// the fixed lanes' lawn mowers clearly, and keeps its UAVs apart.
+TEST(TeamSearchPlannersTest, RouteSearchInEachLaneIsCertifiedAgainAndBeatsFixedLanes) {
+  const Scenario sc = alternating_arcs();
+  const TeamPlan team = LeastSpeedPlanner().plan_team(sc);
+  ASSERT_TRUE(team.claims.complete_at.has_value()) << team.claims.fallback;
+  EXPECT_NE(team.claims.best.find("route search in each lane"), std::string::npos) << team.claims.best;
+  EXPECT_EQ(spatial_of(sc, team).gap_free, Certainty::yes);
+  EXPECT_EQ(temporal_at(sc, team, *team.claims.complete_at, true).status, TemporalStatus::complete);
+  const Rational ours = least_speed_of(sc, team);
+  EXPECT_LE(ours, *team.claims.complete_at);
+  for (const std::string name : {"clm-certified", "clm-balanced"}) {
+    const Rational theirs = least_speed_of(sc, make_any_planner(name)->plan_team(sc));
+    EXPECT_LT(ours, theirs - 1) << "least-speed " << to_exact_string(ours) << " vs " << name << " " << to_exact_string(theirs);
+  }
+  const auto separation = min_separation(team, sc);
+  ASSERT_TRUE(separation.has_value());
+  EXPECT_GT(separation->lo_rational(), sc.f / 2);
 }
 
 TEST(TeamSearchPlannersTest, MaxCoverageTeamIsCertifiedAtItsClaimAndCoversNoLessThanBalancedLanes) {
