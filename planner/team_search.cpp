@@ -106,18 +106,37 @@ TeamCandidate descend(const approx::CoverModel& model, const Scenario& scenario,
 
 /// Routes searched per lane that each lane's team tries: its best few.
 constexpr std::size_t kLaneRoutes = 3;
+/// How far, as a fraction of f, a lane's route search may reach past the
+/// lane's inner edges (4 m at f = 100 m). Routes that meet exactly at an
+/// edge can leave slivers between the model's samples there, and the
+/// repair of one early sliver (a traversal reaching out about f/2 and back)
+/// delays everything after it (r200: 11.1 m/s estimated, 27.8 certified);
+/// overlapping lanes leave none, but fly a little more (worst_alternating:
+/// 12.28 certified against 10.78 for lanes that meet): both are searched.
+const std::vector<Rational> kLaneOverlaps = {Rational(0), Rational(1, 25)};
+
+/// The band lane j's route search covers: the lane, widened by `overlap`
+/// at the edges it shares with its neighbours.
+OffsetBand searched_band(const std::vector<Rational>& edges, std::size_t j, const Rational& overlap) {
+  OffsetBand out{edges[j], edges[j + 1]};
+  if (j > 0) out.lo -= overlap;
+  if (j + 2 < edges.size()) out.hi += overlap;
+  return out;
+}
 
 /// Teams whose lanes (between `edges`) fly the route search's plans of
 /// their own lane: every lane's best together, and each lane's runners-up
 /// with the others' best (a lane no wider than f: its centre pass).
 std::vector<TeamCandidate> lane_route_teams(const approx::CoverModel& model, const Scenario& scenario,
-                                            const std::vector<Rational>& edges, const Objective& objective,
-                                            const std::string& name, const std::string& how) {
+                                            const std::vector<Rational>& edges, const Rational& overlap,
+                                            const Objective& objective, const std::string& name, const std::string& how) {
   std::vector<std::vector<Plan>> options;
   for (std::size_t j = 0; j + 1 < edges.size(); ++j) {
     const OffsetBand lane{edges[j], edges[j + 1]};
     std::vector<Plan> mine;
-    for (auto& p : lane_route_plans(scenario, lane, kLaneRoutes, name)) mine.push_back(std::move(p.plan));
+    for (auto& p : lane_route_plans(scenario, searched_band(edges, j, overlap), kLaneRoutes, name)) {
+      mine.push_back(std::move(p.plan));
+    }
     if (mine.empty()) mine.push_back(lane_plan(scenario, lane, true, name));
     options.push_back(std::move(mine));
   }
@@ -126,7 +145,9 @@ std::vector<TeamCandidate> lane_route_teams(const approx::CoverModel& model, con
     for (std::size_t j = 0; j < options.size(); ++j) plans.push_back(options[j][j == lane ? rank : 0]);
     return TeamPlan(std::move(plans), name);
   };
-  const std::string origin = how + ", route search in each lane, " + edges_text(edges);
+  const std::string origin = how + ", route search in each lane" +
+                             (overlap > 0 ? ", overlapping its neighbours by " + to_exact_string(overlap) + " m" : std::string()) +
+                             ", " + edges_text(edges);
   std::vector<TeamCandidate> out = {evaluate(model, team_of(0, 0), objective, origin)};
   for (std::size_t j = 0; j < options.size(); ++j) {
     for (std::size_t rank = 1; rank < options[j].size(); ++rank) {
@@ -152,7 +173,11 @@ TeamSearchResult search(const Scenario& scenario, const Objective& objective, co
   if (!objective.coverage) {
     for (const auto& [edges, how] : {std::make_pair(equal, "equal lanes"), std::make_pair(balanced, "balanced lanes")}) {
       if (how != std::string("equal lanes") && edges == equal) continue;  // searched already
-      for (auto& c : lane_route_teams(model, scenario, edges, objective, name, how)) out.candidates.push_back(std::move(c));
+      for (const Rational& overlap : kLaneOverlaps) {
+        for (auto& c : lane_route_teams(model, scenario, edges, overlap * scenario.f, objective, name, how)) {
+          out.candidates.push_back(std::move(c));
+        }
+      }
     }
   }
   try {
@@ -174,7 +199,8 @@ TeamSearchResult search(const Scenario& scenario, const Objective& objective, co
                "along a lane no wider than f), "
                "equal, balanced and with their edges set by coordinate descent on the model (" +
                std::to_string(static_cast<int>(std::lround(scenario.f.convert_to<double>() * kSpacing))) +
-               " m sample grid), and clm-certified's traversals interleaved";
+               " m sample grid), the single UAV's staircase route search within each lane of the equal and balanced "
+               "lanes, meeting at their edges or overlapping by f/25 (least speed only; thin gaps repaired), and clm-certified's traversals interleaved";
   return out;
 }
 

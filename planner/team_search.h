@@ -14,8 +14,10 @@
 /// What is searched: lane teams (one UAV per band of offsets, each flying
 /// clm-certified's plan of its band, or Algorithm 1's whose thin gaps the
 /// certifier repairs, or one pass along it when the band is no wider than f) whose K - 1 inner lane edges are set by coordinate
-/// descent on the model, from equal lanes and from balanced ones; and
-/// clm-certified's traversals dealt to the K UAVs in turn (interleaved).
+/// descent on the model, from equal lanes and from balanced ones; for the
+/// least speed, the equal and balanced lanes each flying the single UAV's
+/// staircase route search within its own lane (planner/lane_route_search.h);
+/// and clm-certified's traversals dealt to the K UAVs in turn (interleaved).
 
 #include "planner/scenario.h"
 #include "planner/team_plan.h"

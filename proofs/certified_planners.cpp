@@ -320,11 +320,13 @@ SpatialResult verify_team_with_repairs(const Scenario& scenario, const Corridor&
 /// Candidates are verified family by family, the best few of each: plain
 /// lanes (Algorithm 1, gaps repaired) often promise more than their repairs
 /// keep, and must not crowd out the gap-free families; the route search's
-/// lanes (gaps repaired too) are a family of their own, so that they cost
-/// the others nothing.
-constexpr std::size_t kTeamFamilies = 3;
+/// lanes (gaps repaired too) are two families of their own (lanes that meet
+/// at their edges, lanes that overlap), so that they cost the others nothing.
+constexpr std::size_t kTeamFamilies = 4;
 std::size_t family_of(const TeamCandidate& c) {
-  if (c.origin.find("route search in each lane") != std::string::npos) return 2;
+  if (c.origin.find("route search in each lane") != std::string::npos) {
+    return c.origin.find("overlapping") != std::string::npos ? 3 : 2;
+  }
   return c.origin.find("Algorithm 1") != std::string::npos ? 1 : 0;
 }
 
