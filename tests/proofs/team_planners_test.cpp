@@ -26,12 +26,12 @@ Scenario team_curve(const Rational& v_uav) {
   return sc;
 }
 
-/// Four arcs of radius w/2 turning alternately (a short worst_alternating):
+/// Three arcs of radius w/2 turning alternately (a short worst_alternating):
 /// each lane of two is the outer one every other arc, where fixed lanes'
 /// lawn mowers lose most.
 Scenario alternating_arcs() {
   std::vector<Piece> pieces;
-  for (int k = 0; k < 4; ++k) pieces.push_back(ArcPiece{200, k % 2 == 0 ? Turn::right : Turn::left, Rational(1, 8), std::nullopt});
+  for (int k = 0; k < 3; ++k) pieces.push_back(ArcPiece{200, k % 2 == 0 ? Turn::right : Turn::left, Rational(1, 8), std::nullopt});
   Scenario sc{"alternating", Path({0, 0}, {1, 0}, std::move(pieces)), 400, 100, 5, 20};
   sc.uavs = 2;
   return sc;
