@@ -170,13 +170,15 @@ TeamSearchResult search(const Scenario& scenario, const Objective& objective, co
     out.candidates.push_back(descend(model, scenario, equal, certified, objective, name, "lanes by descent from equal lanes"));
     out.candidates.push_back(descend(model, scenario, balanced, certified, objective, name, "lanes by descent from balanced lanes"));
   }
-  if (!objective.coverage) {
-    for (const auto& [edges, how] : {std::make_pair(equal, "equal lanes"), std::make_pair(balanced, "balanced lanes")}) {
-      if (how != std::string("equal lanes") && edges == equal) continue;  // searched already
-      for (const Rational& overlap : kLaneOverlaps) {
-        for (auto& c : lane_route_teams(model, scenario, edges, overlap * scenario.f, objective, name, how)) {
-          out.candidates.push_back(std::move(c));
-        }
+  // The lanes' route searches serve max-coverage too: a team whose lanes
+  // are each complete below v_uav maps 100 %, which fixed lanes may not
+  // reach (worst_alternating at 12 m/s: 72.6 % with fixed lanes, while the
+  // route search's team is complete from 10.8 m/s).
+  for (const auto& [edges, how] : {std::make_pair(equal, "equal lanes"), std::make_pair(balanced, "balanced lanes")}) {
+    if (how != std::string("equal lanes") && edges == equal) continue;  // searched already
+    for (const Rational& overlap : kLaneOverlaps) {
+      for (auto& c : lane_route_teams(model, scenario, edges, overlap * scenario.f, objective, name, how)) {
+        out.candidates.push_back(std::move(c));
       }
     }
   }
@@ -200,7 +202,7 @@ TeamSearchResult search(const Scenario& scenario, const Objective& objective, co
                "equal, balanced and with their edges set by coordinate descent on the model (" +
                std::to_string(static_cast<int>(std::lround(scenario.f.convert_to<double>() * kSpacing))) +
                " m sample grid), the single UAV's staircase route search within each lane of the equal and balanced "
-               "lanes, meeting at their edges or overlapping by f/25 (least speed only; thin gaps repaired), and clm-certified's traversals interleaved";
+               "lanes, meeting at their edges or overlapping by f/25 (thin gaps repaired), and clm-certified's traversals interleaved";
   return out;
 }
 
