@@ -60,6 +60,7 @@ SpatialResult verify_with_repairs(const Scenario& scenario, const Corridor& corr
 struct SpeedVerdict {
   std::optional<Rational> complete_at;
   std::string reason;
+  bool holds() const { return complete_at.has_value(); }
 };
 
 /// The bracket of a plan (a team, or one UAV) whose spatial verdict is known.
@@ -94,6 +95,7 @@ struct CoverageVerdict {
   std::optional<std::pair<Rational, Rational>> percent;
   bool complete = false;
   std::string reason;
+  bool holds() const { return percent.has_value(); }
 };
 
 /// The coverage enclosure of a plan (a team, or one UAV) whose spatial
@@ -343,6 +345,43 @@ void append_reason(std::string& text, std::size_t candidate, const std::string& 
   text += (text.empty() ? "" : "; ") + std::string("candidate ") + std::to_string(candidate) + ": " + reason;
 }
 
+/// The best certified candidate of a team search: candidates are taken
+/// best estimate first, at most `cap` of each family, skipped when
+/// `promising` says they cannot beat the best verdict so far; `certify`
+/// repairs and verifies one (a verdict whose `holds()` is false carries
+/// its reason), `better` compares two certified verdicts.
+template <class Verdict>
+struct TeamChoice {
+  std::optional<TeamCandidate> best;
+  Verdict verdict;
+  std::size_t verified = 0;
+  std::string rejected;
+};
+
+template <class Verdict, class Certify, class Promising, class Better>
+TeamChoice<Verdict> choose_team(const std::vector<TeamCandidate>& candidates, std::size_t cap, const Certify& certify,
+                                const Promising& promising, const Better& better) {
+  TeamChoice<Verdict> out;
+  std::array<std::size_t, kTeamFamilies> per_family{};
+  for (const auto& c : candidates) {
+    if (out.best && !promising(c, out.verdict)) continue;
+    if (per_family[family_of(c)] == cap) continue;
+    ++per_family[family_of(c)];
+    ++out.verified;
+    TeamCandidate candidate = c;
+    Verdict v = certify(candidate);
+    if (!v.holds()) {
+      append_reason(out.rejected, out.verified, v.reason);
+      continue;
+    }
+    if (!out.best || better(v, out.verdict)) {
+      out.best = std::move(candidate);
+      out.verdict = std::move(v);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 TeamPlan LeastSpeedPlanner::plan_team(const Scenario& scenario) const {
@@ -350,39 +389,25 @@ TeamPlan LeastSpeedPlanner::plan_team(const Scenario& scenario) const {
   const Corridor corridor(scenario.path, scenario.w);
   TeamSearchResult search = team_least_speed_candidates(scenario);
   if (search.candidates.empty()) search = named_team(scenario, name());
-  std::optional<TeamCandidate> best;
-  SpeedVerdict best_verdict;
-  std::array<std::size_t, kTeamFamilies> per_family{};
-  std::size_t verified = 0;
-  std::string rejected;
-  for (const auto& c : search.candidates) {
-    if (best_verdict.complete_at && c.estimated_speed >= best_verdict.complete_at->convert_to<double>()) continue;
-    if (per_family[family_of(c)] == options_.max_candidates) continue;
-    ++per_family[family_of(c)];
-    ++verified;
-    TeamCandidate candidate = c;
-    const SpatialResult spatial = verify_team_with_repairs(scenario, corridor, candidate.team);
-    SpeedVerdict v = speed_verdict(scenario, corridor, candidate.team, spatial, c.estimated_speed, options_);
-    if (!v.complete_at) {
-      append_reason(rejected, verified, v.reason);
-      continue;
-    }
-    if (!best_verdict.complete_at || *v.complete_at < *best_verdict.complete_at) {
-      best = std::move(candidate);
-      best_verdict = v;
-    }
-  }
-  TeamPlan out = best ? best->team : search.candidates.front().team;
+  const auto choice = choose_team<SpeedVerdict>(
+      search.candidates, options_.max_candidates,
+      [&](TeamCandidate& c) {
+        const SpatialResult spatial = verify_team_with_repairs(scenario, corridor, c.team);
+        return speed_verdict(scenario, corridor, c.team, spatial, c.estimated_speed, options_);
+      },
+      [](const TeamCandidate& c, const SpeedVerdict& best) { return c.estimated_speed < best.complete_at->convert_to<double>(); },
+      [](const SpeedVerdict& a, const SpeedVerdict& b) { return *a.complete_at < *b.complete_at; });
+  TeamPlan out = choice.best ? choice.best->team : search.candidates.front().team;
   out.planner = name();
   PlanClaims& claims = out.claims;
   claims.objective = "least common UAV speed at which the team is complete (m/s), certified to within " +
                      to_exact_string(options_.speed_tolerance) + " m/s";
-  claims.searched = search.family + "; " + std::to_string(verified) + " candidates verified exactly";
-  if (best) {
-    claims.complete_at = best_verdict.complete_at;
-    claims.best = best->origin + ": complete at " + decimal(*best_verdict.complete_at) + " m/s (certified)";
+  claims.searched = search.family + "; " + std::to_string(choice.verified) + " candidates verified exactly";
+  if (choice.best) {
+    claims.complete_at = choice.verdict.complete_at;
+    claims.best = choice.best->origin + ": complete at " + decimal(*choice.verdict.complete_at) + " m/s (certified)";
   } else {
-    claims.fallback = "no candidate was certified complete (" + rejected + "); the model's best is returned uncertified";
+    claims.fallback = "no candidate was certified complete (" + choice.rejected + "); the model's best is returned uncertified";
   }
   return out;
 }
@@ -392,43 +417,32 @@ TeamPlan MaxCoveragePlanner::plan_team(const Scenario& scenario) const {
   const Corridor corridor(scenario.path, scenario.w);
   TeamSearchResult search = team_max_coverage_candidates(scenario);
   if (search.candidates.empty()) search = named_team(scenario, name());
-  std::optional<TeamCandidate> best;
-  CoverageVerdict best_verdict;
-  std::array<std::size_t, kTeamFamilies> per_family{};
-  std::size_t verified = 0;
-  std::string rejected;
-  for (const auto& c : search.candidates) {
-    if (best_verdict.percent && c.estimated_coverage <= best_verdict.percent->first.convert_to<double>()) continue;
-    if (per_family[family_of(c)] == options_.max_candidates) continue;
-    ++per_family[family_of(c)];
-    ++verified;
-    TeamCandidate candidate = c;
-    const SpatialResult spatial = verify_team_with_repairs(scenario, corridor, candidate.team);
-    CoverageVerdict v = coverage_verdict(scenario, corridor, candidate.team, spatial, options_);
-    if (!v.percent) {
-      append_reason(rejected, verified, v.reason);
-      continue;
-    }
-    if (!best_verdict.percent || v.percent->first > best_verdict.percent->first) {
-      best = std::move(candidate);
-      best_verdict = v;
-    }
-  }
-  TeamPlan out = best ? best->team : search.candidates.front().team;
+  const auto choice = choose_team<CoverageVerdict>(
+      search.candidates, options_.max_candidates,
+      [&](TeamCandidate& c) {
+        const SpatialResult spatial = verify_team_with_repairs(scenario, corridor, c.team);
+        return coverage_verdict(scenario, corridor, c.team, spatial, options_);
+      },
+      [](const TeamCandidate& c, const CoverageVerdict& best) {
+        return c.estimated_coverage > best.percent->first.convert_to<double>();
+      },
+      [](const CoverageVerdict& a, const CoverageVerdict& b) { return a.percent->first > b.percent->first; });
+  TeamPlan out = choice.best ? choice.best->team : search.candidates.front().team;
   out.planner = name();
   PlanClaims& claims = out.claims;
   claims.objective = "certified coverage percent of the team at v_uav = " + to_exact_string(scenario.v_uav) +
                      " m/s (lower end of an enclosure at most " + to_exact_string(options_.coverage_tolerance) +
                      " percentage points wide)";
-  claims.searched = search.family + "; " + std::to_string(verified) + " candidates verified exactly";
-  if (best) {
+  claims.searched = search.family + "; " + std::to_string(choice.verified) + " candidates verified exactly";
+  if (choice.best) {
+    const CoverageVerdict& v = choice.verdict;
     claims.coverage_at = scenario.v_uav;
-    claims.coverage_percent = best_verdict.percent;
-    if (best_verdict.complete) claims.complete_at = scenario.v_uav;
-    claims.best = best->origin + ": coverage [" + decimal(best_verdict.percent->first) + ", " +
-                  decimal(best_verdict.percent->second) + "] % (certified)";
+    claims.coverage_percent = v.percent;
+    if (v.complete) claims.complete_at = scenario.v_uav;
+    claims.best = choice.best->origin + ": coverage [" + decimal(v.percent->first) + ", " + decimal(v.percent->second) +
+                  "] % (certified)";
   } else {
-    claims.fallback = "no candidate's coverage was certified (" + rejected + "); the model's best is returned uncertified";
+    claims.fallback = "no candidate's coverage was certified (" + choice.rejected + "); the model's best is returned uncertified";
   }
   return out;
 }

@@ -36,46 +36,45 @@ struct CertifiedPlanningOptions {
   std::size_t max_candidates = 3;
 };
 
+/// What least-speed and max-coverage share: the options of their exact
+/// certification, and clm-certified's leg bound (the search first plans and
+/// certifies that plan; its own plans are checked against the leg limit
+/// when made).
+class CertifiedSearchPlanner : public Planner {
+ public:
+  explicit CertifiedSearchPlanner(CertifiedPlanningOptions options) : options_(options) {}
+  std::optional<Rational> leg_count_bound(const Scenario& scenario) const override {
+    return ClmCertifiedPlanner().leg_count_bound(scenario);
+  }
+
+ protected:
+  CertifiedPlanningOptions options_;
+};
+
 /// "least-speed": the least certified complete speed among the search's
 /// candidates and clm-certified's plan.
-class LeastSpeedPlanner : public Planner {
+class LeastSpeedPlanner : public CertifiedSearchPlanner {
  public:
-  explicit LeastSpeedPlanner(CertifiedPlanningOptions options = {}) : options_(options) {}
+  explicit LeastSpeedPlanner(CertifiedPlanningOptions options = {}) : CertifiedSearchPlanner(options) {}
   std::string name() const override { return "least-speed"; }
   Plan plan(const Scenario& scenario) const override;
   /// K > 1: the least certified complete speed among the team search's
   /// candidates (planner/team_search.h), the best few by the model verified;
   /// the claims go on the team (TeamPlan::claims).
   TeamPlan plan_team(const Scenario& scenario) const override;
-  /// clm-certified's bound: the search first plans and certifies that plan;
-  /// its own plans are checked against the leg limit when made.
-  std::optional<Rational> leg_count_bound(const Scenario& scenario) const override {
-    return ClmCertifiedPlanner().leg_count_bound(scenario);
-  }
-
- private:
-  CertifiedPlanningOptions options_;
 };
 
 /// "max-coverage": the largest certified coverage percent (lower end of the
 /// enclosure) at the scenario's v_uav among the search's candidates and
 /// clm-certified's plan.
-class MaxCoveragePlanner : public Planner {
+class MaxCoveragePlanner : public CertifiedSearchPlanner {
  public:
-  explicit MaxCoveragePlanner(CertifiedPlanningOptions options = {}) : options_(options) {}
+  explicit MaxCoveragePlanner(CertifiedPlanningOptions options = {}) : CertifiedSearchPlanner(options) {}
   std::string name() const override { return "max-coverage"; }
   Plan plan(const Scenario& scenario) const override;
   /// K > 1: the largest certified coverage among the team search's
   /// candidates, as plan_team of least-speed.
   TeamPlan plan_team(const Scenario& scenario) const override;
-  /// clm-certified's bound: the search first plans and certifies that plan;
-  /// its own plans are checked against the leg limit when made.
-  std::optional<Rational> leg_count_bound(const Scenario& scenario) const override {
-    return ClmCertifiedPlanner().leg_count_bound(scenario);
-  }
-
- private:
-  CertifiedPlanningOptions options_;
 };
 
 /// A fixed team strategy's plan (clm, clm-certified, clm-balanced,
