@@ -3,7 +3,6 @@
 #include "app/geo/local_frame.h"
 #include "app/io/report_json.h"
 #include "geometry/input_error.h"
-#include "geometry/swath.h"
 #include "planner/timeline.h"
 #include "proofs/mapped_at_time.h"
 #include "proofs/spatial_verifier.h"

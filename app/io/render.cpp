@@ -2,7 +2,6 @@
 
 #include "app/io/svg_writer.h"
 #include "geometry/input_error.h"
-#include "geometry/swath.h"
 #include "proofs/mapped_at_time.h"
 #include "proofs/spatial_verifier.h"
 
