@@ -24,6 +24,14 @@ set(CLM_FUZZ_SECONDS 12 CACHE STRING "Seconds each fuzz target runs in the test 
 set(CLM_SANITIZE_TEST_FILTER
     "-ReportProperties*:Theorem3.*:FailureTimeline.*:TeamPlanners.LanesAreGapFreeOnEveryScenario:Team.TwoHalves*:Team.Swapping*:TimelineCommand.Json*:TemporalVerifier.Workers*:SweepCommand.WorkerProcesses*:TeamCommand.MinUavs*:TemporalVerifier.BruteForceOnACurvedPath*:Scenarios/TemporalDenseGrid.*:TemporalVerifier.StraightLeastSpeedMatchesTheClosedForm:TemporalVerifier.FarAheadIsCompleteAndGapsAreNeverComplete:TemporalVerifier.HorizonAtMostHalfAFootprintDefeatsEverySpeed:TemporalVerifier.BruteForceSamplesAgreeWithTheLateArea:TemporalVerifier.CoverageDoesNotDecreaseWithSpeed:PlannerHarness.EveryPlannerOnEveryScenario:MinSpeed.BracketEndsAreShortDecimalsWhenTheStartIsAThird:SweepPlot.*:TimelineCommand.CsvHasOneRowPerEventAndPlotIsWritten:TeamCommand.ATeamPlanFileRoundTrips:CertifiedPlanners.*:CertifiedPlannersTest.*:TeamSearchPlanners.*:TeamSearchPlannersTest.*:TeamCommand.EveryTeamPlanFile*:Issue15.NearlyHalfTurn*"
     CACHE STRING "GoogleTest filter of the suite run under the sanitizers")
+# With CLM_CGAL_CHECKS only geometry/region.cpp is built differently, so the
+# checks build leaves out tests that drive the same region operations as
+# others at many times the cost: the golden reports (byte compares of the
+# release output) and the team route searches (about 400 s of CPU in all,
+# measured 2026-12-16).
+set(CLM_CHECKS_TEST_FILTER
+    "-DataScenarios/GoldenReport.*:TeamSearchPlanners.*:TeamSearchPlannersTest.*"
+    CACHE STRING "GoogleTest filter of the suite run with CGAL's checks on")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -374,15 +382,20 @@ if(CLM_BUILD_TESTS)
     # The sanitizers make the suite several times slower: a subset there.
     target_compile_definitions(clm_tests PRIVATE CLM_SANITIZE=1)
     gtest_discover_tests(clm_tests DISCOVERY_TIMEOUT 300 TEST_FILTER "${CLM_SANITIZE_TEST_FILTER}")
+  elseif(CLM_CGAL_CHECKS)
+    gtest_discover_tests(clm_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${CLM_CHECKS_TEST_FILTER}")
   else()
     gtest_discover_tests(clm_tests DISCOVERY_TIMEOUT 60)
   endif()
+  # After the discovered cases (include files run in the order added): the
+  # slowest cases first under ctest -j.
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/tests/slow_tests.cmake)
   # The checks build (CLM_CGAL_CHECKS) builds only clm_tests: these need the
   # whole tree.
   if(TARGET clm_python AND NOT CLM_CGAL_CHECKS)
     add_test(NAME python_module COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests/python)
     set_tests_properties(python_module PROPERTIES ENVIRONMENT
-      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CLM_EXECUTABLE=$<TARGET_FILE:clm>;CLM_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data")
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;CLM_EXECUTABLE=$<TARGET_FILE:clm>;CLM_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data" COST 37)
   endif()
   if(NOT CLM_CGAL_CHECKS AND NOT CLM_SANITIZE)
     # cmake --install into a fresh prefix, then examples/cpp built against it
@@ -394,7 +407,8 @@ if(CLM_BUILD_TESTS)
     # (exit 77) where slurmd cannot run.
     add_test(NAME slurm_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/slurm/slurm_sweep_test.sh $<TARGET_FILE:clm>
       ${CMAKE_CURRENT_SOURCE_DIR})
-    set_tests_properties(slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
+    set_tests_properties(slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 COST 24)
+    set_tests_properties(installed_package PROPERTIES COST 24)
   endif()
 endif()
 
