@@ -188,6 +188,7 @@ add_library(clm_proofs
   proofs/failure_timeline.cpp
   proofs/verify_report.cpp
   proofs/min_speed.cpp
+  proofs/speed_bracket.cpp
   proofs/certified_planners.cpp
   proofs/speed_lower_bound.cpp
 )

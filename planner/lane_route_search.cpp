@@ -70,8 +70,8 @@ std::vector<LaneRoutePlan> lane_route_plans(const Scenario& scenario, const Offs
   for (const auto& route : routes) {
     if (out.size() == keep) break;
     // Only the lanes at the corridor's sides reach +-(w - f)/2, where the
-    // inner edge extensions apply.
-    const auto extended = approx::with_inner_edge_extensions(scenario.path, scenario.w, scenario.f, route.route);
+    // edge extensions apply.
+    const auto extended = approx::with_edge_extensions(scenario.path, model.path(), scenario.w, scenario.f, route.route);
     Plan plan = approx::exact_plan(scenario.path, extended, planner);
     const bool seen = std::any_of(out.begin(), out.end(), [&](const LaneRoutePlan& p) { return p.plan == plan; });
     if (!seen) out.push_back({std::move(plan), route.least_speed});

@@ -204,13 +204,13 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
       std::to_string(options.beam_width) + widths_text(wide) + " on a " + std::to_string(static_cast<int>(std::lround(f * kSearchSpacing))) +
       " m sample grid, ranked on a " + std::to_string(static_cast<int>(std::lround(f * kRankingSpacing))) + " m grid";
   for (const auto& route : routes) {
-    const auto extended = approx::with_inner_edge_extensions(scenario.path, scenario.w, scenario.f, route.route);
+    const auto extended = approx::with_edge_extensions(scenario.path, coarse.path(), scenario.w, scenario.f, route.route);
     out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended, name), v,
                                           tight ? "route search, lane blocks" : "route search"));
     out.candidates.back().lane_blocks = tight;
   }
   for (const auto& route : plain_routes) {
-    const auto extended = approx::with_inner_edge_extensions(scenario.path, scenario.w, scenario.f, route.route);
+    const auto extended = approx::with_edge_extensions(scenario.path, coarse.path(), scenario.w, scenario.f, route.route);
     out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended, name), v, "route search"));
   }
   // Conformal combs, per-piece reaches by coordinate descent.
@@ -219,7 +219,7 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
     // The last few improvements (the best is last).
     const std::size_t from = combs.size() > 3 ? combs.size() - 3 : 0;
     for (std::size_t k = from; k < combs.size(); ++k) {
-      const auto extended = approx::with_inner_edge_extensions(scenario.path, scenario.w, scenario.f, combs[k]);
+      const auto extended = approx::with_edge_extensions(scenario.path, coarse.path(), scenario.w, scenario.f, combs[k]);
       out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended, name), v,
                                             junctions ? "conformal comb, junction traversals" : "conformal comb"));
     }
@@ -227,7 +227,7 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
   // Conformal routes with the head start used, as seeds.
   for (const bool junctions : {false, true}) {
     const auto route = approx::conformal_route(coarse, scenario, junctions);
-    const auto extended = approx::with_inner_edge_extensions(scenario.path, scenario.w, scenario.f, route);
+    const auto extended = approx::with_edge_extensions(scenario.path, coarse.path(), scenario.w, scenario.f, route);
     out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended, name), v,
                                           junctions ? "conformal, junction traversals, head start used"
                                                     : "conformal, chord rule only, head start used"));

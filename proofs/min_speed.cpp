@@ -40,25 +40,6 @@ Rational shortest_decimal_in(const Rational& a, const Rational& b) {
   }
 }
 
-/// Halves [lo, hi] (fails at lo, holds at hi) until it is at most
-/// `tolerance` wide or a midpoint is undecided, into out.bracket.
-template <class Check>
-void bisect(Rational lo, Rational hi, const Rational& tolerance, const Check& check, MinSpeedResult& out) {
-  while (hi - lo > tolerance) {
-    const Rational mid = (lo + hi) / 2;
-    const Certainty at_mid = check(mid);
-    if (at_mid == Certainty::yes) {
-      hi = mid;
-    } else if (at_mid == Certainty::no) {
-      lo = mid;
-    } else {
-      out.reason = "undecided at " + to_exact_string(mid) + " m/s; bracket left wider than asked";
-      break;
-    }
-  }
-  out.bracket = SpeedBracket{lo, hi};
-}
-
 }  // namespace
 
 MinSpeedResult min_speed(const Corridor& corridor, const TeamPlan& plan, const Scenario& scenario,
@@ -70,12 +51,13 @@ MinSpeedResult min_speed(const Corridor& corridor, const TeamPlan& plan, const S
                                                    : "spatial part undecided: " + spatial.reason;
     return out;
   }
-  const auto check = [&](const Rational& v) {
+  SpeedProbe check([&](const Rational& v) {
     ++out.verifications;
     return verdict(corridor, plan, scenario, spatial, criterion, v, stop);
-  };
+  });
   // Start from the paper's bounds (w/f) v_gv and 2 (w/f) v_gv, shared by
-  // the team's K UAVs, and widen.
+  // the team's K UAVs, and widen (past undecided verdicts: only a failure
+  // is a lower end, only a success an upper one).
   const Rational k(static_cast<long>(std::max<std::size_t>(plan.size(), 1)));
   Rational lo = scenario.w / scenario.f * scenario.v_gv / (2 * k), hi = 2 * scenario.w / scenario.f * scenario.v_gv / k;
   // Decimal starts keep every midpoint a decimal (a third of 40 m/s is not).
@@ -83,26 +65,30 @@ MinSpeedResult min_speed(const Corridor& corridor, const TeamPlan& plan, const S
   if (!is_decimal(hi)) hi = shortest_decimal_in(hi, hi * 11 / 10);
   const Rational ceiling = 64 * scenario.w / scenario.f * scenario.v_gv;
   Certainty at_hi = check(hi);
-  while (at_hi == Certainty::no && hi < ceiling) {
-    lo = hi;
+  std::optional<Rational> failed;  // the greatest speed seen to fail
+  while (at_hi != Certainty::yes && hi < ceiling && !check.exhausted()) {
+    if (at_hi == Certainty::no) failed = hi;
     hi *= 2;
     at_hi = check(hi);
   }
   if (at_hi != Certainty::yes) {
-    out.reason = at_hi == Certainty::no ? "fails at every speed up to 64 (w/f) v_gv" : "undecided at " + to_exact_string(hi) + " m/s";
+    out.reason = at_hi == Certainty::no ? "fails at every speed up to 64 (w/f) v_gv" : check.first_undecided();
     return out;
   }
-  Certainty at_lo = check(lo);
-  while (at_lo == Certainty::yes && lo > scenario.v_gv / 64) {
-    hi = lo;
+  if (failed) lo = *failed;
+  Certainty at_lo = failed ? Certainty::no : check(lo);
+  while (at_lo != Certainty::no && lo > scenario.v_gv / 64 && !check.exhausted()) {
+    if (at_lo == Certainty::yes) hi = lo;
     lo /= 2;
     at_lo = check(lo);
   }
   if (at_lo != Certainty::no) {
-    out.reason = at_lo == Certainty::yes ? "holds even at v_gv / 64" : "undecided at " + to_exact_string(lo) + " m/s";
+    out.reason = at_lo == Certainty::yes ? "holds even at v_gv / 64" : check.first_undecided();
     return out;
   }
-  bisect(lo, hi, tolerance, check, out);
+  SpeedBracket bracket{lo, hi};
+  out.reason = narrow_speed_bracket(bracket, tolerance, check);
+  out.bracket = bracket;
   return out;
 }
 
@@ -115,44 +101,47 @@ MinSpeedResult min_speed_near(const Corridor& corridor, const TeamPlan& plan, co
                                                    : "spatial part undecided: " + spatial.reason;
     return out;
   }
-  const auto check = [&](const Rational& v) {
+  SpeedProbe check([&](const Rational& v) {
     ++out.verifications;
     return verdict(corridor, plan, scenario, spatial, criterion, v, {});
-  };
-  const Rational ceiling = 64 * scenario.w / scenario.f * scenario.v_gv;
+  });
+  const Rational ceiling = 64 * scenario.w / scenario.f * scenario.v_gv, floor = scenario.v_gv / 64;
   Rational hi = guess, widen = step;
   Certainty at_hi = check(hi);
-  Rational lo = hi;
-  Certainty at_lo = at_hi;
-  // Up until it holds (every failure is a lower end).
-  while (at_hi == Certainty::no && hi < ceiling) {
-    lo = hi;
-    at_lo = Certainty::no;
+  std::optional<Rational> failed;  // the greatest speed seen to fail
+  // Up until it holds (every failure is a lower end, an undecided verdict
+  // neither).
+  while (at_hi != Certainty::yes && hi < ceiling && !check.exhausted()) {
+    if (at_hi == Certainty::no) failed = hi;
     hi += widen;
     widen *= 2;
     at_hi = check(hi);
   }
   if (at_hi != Certainty::yes) {
-    out.reason = at_hi == Certainty::no ? "fails at every speed up to 64 (w/f) v_gv" : "undecided at " + to_exact_string(hi) + " m/s";
+    out.reason = at_hi == Certainty::no ? "fails at every speed up to 64 (w/f) v_gv" : check.first_undecided();
     return out;
   }
-  // Down until it fails, when the guess held.
+  // Down until it fails, when the guess did not.
+  Rational lo = failed ? *failed : hi;
+  Certainty at_lo = failed ? Certainty::no : at_hi;
   widen = step;
   while (at_lo != Certainty::no) {
-    if (lo <= scenario.v_gv / 64) {
-      out.reason = "holds even at v_gv / 64";
+    if (lo <= floor) {
+      out.reason = at_lo == Certainty::yes ? "holds even at v_gv / 64" : check.first_undecided();
       return out;
     }
-    hi = lo;
-    lo = std::max(Rational(lo - widen), Rational(scenario.v_gv / 64));
+    if (check.exhausted()) {
+      out.reason = check.first_undecided();
+      return out;
+    }
+    if (at_lo == Certainty::yes) hi = lo;
+    lo = std::max(Rational(lo - widen), floor);
     widen *= 2;
     at_lo = check(lo);
-    if (at_lo == Certainty::undecided) {
-      out.reason = "undecided at " + to_exact_string(lo) + " m/s";
-      return out;
-    }
   }
-  bisect(lo, hi, tolerance, check, out);
+  SpeedBracket bracket{lo, hi};
+  out.reason = narrow_speed_bracket(bracket, tolerance, check);
+  out.bracket = bracket;
   return out;
 }
 

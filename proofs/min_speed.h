@@ -8,16 +8,12 @@
 /// v_uav; so by induction every leg starts and ends no later, M(t) only grows,
 /// and a point mapped in time at v is mapped in time at every v' > v.
 
+#include "proofs/speed_bracket.h"
 #include "proofs/temporal_verifier.h"
 
 namespace clm {
 
 enum class SpeedCriterion { complete, timely };
-
-struct SpeedBracket {
-  Rational lo;  ///< the criterion certainly fails at lo
-  Rational hi;  ///< and certainly holds at hi
-};
 
 struct MinSpeedResult {
   std::optional<SpeedBracket> bracket;
@@ -26,9 +22,10 @@ struct MinSpeedResult {
 };
 
 /// Bisection on v_uav between a speed that fails and one that holds, until
-/// hi - lo <= tolerance. No bracket when the plan has spatial gaps (complete
-/// is then impossible), when no speed up to 64 (w/f) v_gv holds, or when a
-/// verdict stays undecided.
+/// hi - lo <= tolerance. Undecided verdicts are stepped past (a few of
+/// them: SpeedProbe); the reason then says where the first was. No bracket
+/// when the plan has spatial gaps (complete is then impossible), when no
+/// speed up to 64 (w/f) v_gv holds, or when the verdicts stay undecided.
 /// `stop`, when set, is passed on to every verification (Cancelled).
 MinSpeedResult min_speed(const Corridor& corridor, const TeamPlan& team, const Scenario& scenario,
                          const SpatialResult& spatial, SpeedCriterion criterion, const Rational& tolerance,
@@ -39,7 +36,7 @@ MinSpeedResult min_speed(const Corridor& corridor, const TeamPlan& team, const S
 /// (doubling) until it fails below and holds above, then bisected. Fewer
 /// verifications than min_speed when the guess is close; the same
 /// soundness (every verdict certified). No bracket when no speed up to 64
-/// (w/f) v_gv holds or a verdict stays undecided.
+/// (w/f) v_gv holds or the verdicts stay undecided.
 MinSpeedResult min_speed_near(const Corridor& corridor, const TeamPlan& team, const Scenario& scenario,
                               const SpatialResult& spatial, SpeedCriterion criterion, const Rational& tolerance,
                               const Rational& guess, const Rational& step);

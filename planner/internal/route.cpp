@@ -134,6 +134,78 @@ Route with_inner_edge_extensions(const Path& path, const Rational& w, const Rati
   return clean;
 }
 
+double outer_overhang(const FloatPath& path, double s, int side, double w, double f) {
+  const double d = path.length();
+  const XY p = path.point(s, 0), n = path.point(s, 1), t = path.tangent(s);
+  const XY normal{n.x - p.x, n.y - p.y};
+  const double from = std::max(0.0, s - f), to = std::min(d, s + f), step = f / 200;
+  // Only where the turn changes sign within f: the outer edge of an arc
+  // lies within the band of any traversal on it or on a line or a turn the
+  // same way beside it.
+  bool toward = false, away = false;
+  for (const auto& piece : path.pieces()) {
+    if (!piece.arc || piece.s0 > to || piece.s0 + piece.length < from) continue;
+    if (piece.sign == side && piece.radius - w / 2 > 0) return 0;
+    (piece.sign == side ? toward : away) = true;
+  }
+  if (!toward || !away) return 0;
+  double worst = 0;
+  for (double u = from; u <= to + step / 2; u += step) {
+    const double at = std::min(u, to);
+    const FloatPiece& piece = path.pieces()[path.piece_at(at)];
+    // Only outer edges: an inner one (a point when R = w/2) and a line's edge
+    // next to it can stick out too (past the inner point of a turn of
+    // radius w/2), but there the traversals beside cover them.
+    if (!piece.arc || piece.sign == side) continue;
+    const XY q = path.point(at, side * w / 2);
+    const double along = (q.x - p.x) * t.x + (q.y - p.y) * t.y;
+    if (std::abs(along) > f / 2) continue;
+    const double across = side * ((q.x - p.x) * normal.x + (q.y - p.y) * normal.y);
+    worst = std::max(worst, across - w / 2);
+  }
+  if (worst < f / 100) return 0;
+  return std::ceil((worst + f / 200) * 100) / 100;
+}
+
+Route with_outer_edge_extensions(const FloatPath& float_path, const Rational& w, const Rational& f, const Route& route) {
+  const Rational extreme = (w - f) / 2;
+  const double wd = w.convert_to<double>(), fd = f.convert_to<double>();
+  const auto beyond = [&](const RouteStop& stop) {
+    if (stop.offset != extreme && stop.offset != -extreme) return stop;
+    const int side = stop.offset > 0 ? 1 : -1;
+    const double e = outer_overhang(float_path, stop.s, side, wd, fd);
+    RouteStop out = stop;
+    // e is a whole number of centimetres.
+    out.offset = stop.offset + side * Rational(static_cast<long>(std::lround(e * 100)), 100);
+    return out;
+  };
+  Route out;
+  for (std::size_t i = 0; i < route.stops.size(); ++i) {
+    const RouteStop& stop = route.stops[i];
+    const bool across_from_here = i + 1 < route.stops.size() && route.stops[i + 1].at == stop.at &&
+                                  route.stops[i + 1].offset != stop.offset;
+    const bool across_to_here = i > 0 && route.stops[i - 1].at == stop.at && route.stops[i - 1].offset != stop.offset;
+    if (across_to_here && across_from_here) {
+      // An extreme offset is a turning point: one flight out suffices.
+      out.stops.push_back(beyond(stop));
+      continue;
+    }
+    if (across_to_here) out.stops.push_back(beyond(stop));
+    out.stops.push_back(stop);
+    if (across_from_here) out.stops.push_back(beyond(stop));
+  }
+  Route clean;
+  for (const auto& stop : out.stops) {
+    if (!clean.stops.empty() && clean.stops.back().at == stop.at && clean.stops.back().offset == stop.offset) continue;
+    clean.stops.push_back(stop);
+  }
+  return clean;
+}
+
+Route with_edge_extensions(const Path& path, const FloatPath& float_path, const Rational& w, const Rational& f, const Route& route) {
+  return with_outer_edge_extensions(float_path, w, f, with_inner_edge_extensions(path, w, f, route));
+}
+
 PathPosition snap_position(const Path& path, const FloatPath& float_path, double s) {
   s = std::clamp(s, 0.0, float_path.length());
   const std::size_t i = float_path.piece_at(s);

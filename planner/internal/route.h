@@ -68,6 +68,27 @@ std::vector<FloatLeg> float_along(const FloatPath& path, double from, double to,
 /// need not find the slivers plain CLM leaves there.
 Route with_inner_edge_extensions(const Path& path, const Rational& w, const Rational& f, const Route& route);
 
+/// How far beyond offset side * w/2 (side +1 left, -1 right) the corridor's
+/// edge on that side reaches along the traversal line at arc length s,
+/// among the edge points within f/2 of the line (the band its swath
+/// covers), in doubles, over the outer edges of arcs turning away from that
+/// side (a traversal there is not along their radii).
+/// On alternating arcs of radius w/2 (worst_alternating_chord) the lines at
+/// every other junction are parallel and f apart, and the outer edge of the
+/// arc between them bulges up to 1.5 m past a traversal's end there. 0 when
+/// it is below f/100 (the certifier's repairs take those), and where an arc
+/// turning toward `side` with an inner edge of positive radius is within f
+/// (with_inner_edge_extensions extends those ends); else rounded up to whole
+/// centimetres after adding f/200.
+double outer_overhang(const FloatPath& path, double s, int side, double w, double f);
+
+/// The route with each traversal end at the extreme offset +-(w-f)/2 flown
+/// out by its outer_overhang and back (stops at the same position).
+Route with_outer_edge_extensions(const FloatPath& float_path, const Rational& w, const Rational& f, const Route& route);
+
+/// Both extensions: the inner edge's first, then the outer edge's.
+Route with_edge_extensions(const Path& path, const FloatPath& float_path, const Rational& w, const Rational& f, const Route& route);
+
 /// The exact plan of a route. Throws std::logic_error when two consecutive
 /// stops share neither position nor offset.
 Plan exact_plan(const Path& path, const Route& route, const std::string& planner);

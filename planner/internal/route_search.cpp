@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <unordered_map>
 
 namespace clm::approx {
 
@@ -16,6 +17,9 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 /// Chords are kept this fraction below their limit (2 cm at f = 100 m), so
 /// that snapping both positions to a short rational (1 cm) never opens a gap.
 constexpr double kChordMargin = 2e-4;
+/// How far ahead (in arc length, times f) junctions beyond the chord rule's
+/// reach are proposed as traversal positions.
+constexpr double kJunctionReach = 1.25;
 
 double distance(const XY& a, const XY& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
@@ -77,6 +81,15 @@ class SearchGeometry {
     return 0;
   }
 
+  /// The distance between the traversal lines at s and t when they are
+  /// parallel (same direction), else infinity.
+  double parallel_spacing(double s, double t) const {
+    const XY a = path_.tangent(s), b = path_.tangent(t);
+    if (std::abs(a.x * b.y - a.y * b.x) > 1e-9 || a.x * b.x + a.y * b.y <= 0) return kInfinity;
+    const XY p = path_.point(s, 0), q = path_.point(t, 0);
+    return std::abs((q.x - p.x) * a.x + (q.y - p.y) * a.y);
+  }
+
   /// Every arc of [a, b] keeps a radius of at least f/2 at this offset.
   bool offset_allowed(double a, double b, double offset) const {
     const double lo = std::min(a, b), hi = std::max(a, b);
@@ -134,6 +147,8 @@ class Search {
         geometry_(model),
         marks_(model.samples().size(), 0) {
     for (const auto& q : options_.offsets) offsets_.push_back(q.convert_to<double>());
+    w_ = scenario.w.convert_to<double>();
+    extreme_ = Rational((scenario.w - scenario.f) / 2).convert_to<double>();
     end_cover_ = geometry_.end_cover_position();
     t_end_ = model.t0() + model.path().length() / model.v_gv();
     for (const auto& s : model.samples()) total_area_ += s.weight;
@@ -279,6 +294,16 @@ class Search {
     const double reach = positions.front();
     for (const double j : junctions_) {
       if (j > s + tolerance::kSearchPositionMeters && j < reach - tolerance::kSearchPositionMeters) positions.push_back(j);
+    }
+    // Junctions beyond the chord rule's reach whose traversal line is
+    // parallel to this one and less than f from it: where arcs of radius
+    // w/2 alternate (worst_alternating_chord), the lines at every other
+    // junction are 17 * 144/145 apart, but the one between meets both at
+    // the inner point, so the chord rule stops at every junction (twice the
+    // length). Parallel f-wide strips leave no gap between them.
+    for (const double j : junctions_) {
+      if (j < reach + tolerance::kSearchPositionMeters || j > s + kJunctionReach * f) continue;
+      if (geometry_.parallel_spacing(s, j) <= f * (1 - kChordMargin)) positions.push_back(j);
     }
     if (end_cover_ > s + tolerance::kSearchPositionMeters && end_cover_ <= reach) positions.push_back(end_cover_);
     std::sort(positions.begin(), positions.end());
@@ -433,7 +458,15 @@ class Search {
       if (t != s) {
         for (const auto& leg : float_along(path, s, t, offsets_[at])) legs.push_back(leg);
       }
-      if (to != at) legs.push_back(line_leg(path.point(t, offsets_[at]), path.point(t, offsets_[to])));
+      if (to != at) {
+        // As with_outer_edge_extensions flies them: out beyond an extreme
+        // end and back.
+        const double a0 = offsets_[at], a1 = offsets_[to];
+        const double e0 = outer_extension(t, a0), e1 = outer_extension(t, a1);
+        if (e0 != 0) legs.push_back(line_leg(path.point(t, a0), path.point(t, a0 + e0)));
+        legs.push_back(line_leg(path.point(t, a0 + e0), path.point(t, a1 + e1)));
+        if (e1 != 0) legs.push_back(line_leg(path.point(t, a1 + e1), path.point(t, a1)));
+      }
       s = t;
       at = to;
     }
@@ -506,6 +539,19 @@ class Search {
     return child;
   }
 
+  /// The signed outer-edge extension of a traversal end at offset a and
+  /// arc length s (0 unless a is an extreme offset), memoised per cm.
+  double outer_extension(double s, double a) {
+    if (a != extreme_ && a != -extreme_) return 0;
+    const int side = a > 0 ? 1 : -1;
+    const long long key = std::llround(s * 100) * 2 + (side > 0);
+    const auto it = overhangs_.find(key);
+    if (it != overhangs_.end()) return side * it->second;
+    const double e = outer_overhang(model_.path(), s, side, w_, model_.f());
+    overhangs_.emplace(key, e);
+    return side * e;
+  }
+
   Node materialise(const Node& parent, const Child& child) {
     Node out;
     out.stops = parent.stops;
@@ -551,6 +597,8 @@ class Search {
   std::vector<std::pair<double, double>> reference_;    // (area covered, length flown)
   std::vector<std::pair<double, double>> checkpoints_;  // (area of A(s), expiry)
   double total_area_ = 0;
+  double w_ = 0, extreme_ = 0;                      // the corridor's width, +-(w - f)/2
+  std::unordered_map<long long, double> overhangs_;  // outer_overhang per (cm, side)
 };
 
 }  // namespace

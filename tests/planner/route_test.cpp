@@ -5,7 +5,12 @@
 
 #include "planner/internal/route.h"
 
+#include "geometry/corridor.h"
+#include "proofs/spatial_verifier.h"
+
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace clm {
 namespace {
@@ -40,6 +45,74 @@ TEST(RouteExtensions, TraversalsAfterTwoAcrossMovesInARowAreExtended) {
   EXPECT_TRUE(extended_at(extended, p3, a));
   // The exact plan still alternates moves across and along.
   EXPECT_NO_THROW(approx::exact_plan(path, extended, "test"));
+}
+
+// Alternating arcs of radius w/2 at the chord bound (worst_alternating_chord:
+// w = 145/2, f = 17, tan(phi/2) = 17/144 per arc), right turn first.
+Path alternating_half_width_arcs(int count) {
+  std::vector<Piece> pieces;
+  for (int i = 0; i < count; ++i) {
+    pieces.push_back(ArcPiece{Rational(145, 4), i % 2 == 0 ? Turn::right : Turn::left, Rational(17, 144), std::nullopt});
+  }
+  return Path({0, 0}, {1, 0}, pieces);
+}
+
+// The traversal at the start ends at the inner point of the first arc (the
+// right side); the second arc, turning left, has its outer edge on the
+// right, around a centre C2 = (w sin phi, w cos phi - w/2), and it dips
+// below -w/2 within the traversal's f-wide band by
+// sqrt(w^2 - (f/2 - w sin phi)^2) - w cos phi at x = f/2 (closed form).
+TEST(OuterOverhang, MatchesTheClosedFormWhereArcsOfHalfTheWidthAlternate) {
+  const double w = 72.5, f = 17, t = 17.0 / 144;
+  const double sin_phi = 2 * t / (1 + t * t), cos_phi = (1 - t * t) / (1 + t * t);
+  const double dip = std::sqrt(w * w - std::pow(f / 2 - w * sin_phi, 2)) - w * cos_phi;
+  ASSERT_NEAR(dip, 1.507, 1e-3);
+  const approx::FloatPath path(alternating_half_width_arcs(4), w);
+  const double e = approx::outer_overhang(path, 0, -1, w, f);
+  // At least the dip plus the margin f/200 less the sampling error (steps of
+  // f/200 along the path, twice that along the outer edge of radius w),
+  // rounded up to a centimetre.
+  EXPECT_GE(e, dip + f / 200 - 0.02);
+  EXPECT_LE(e, dip + f / 200 + 0.01);
+  EXPECT_DOUBLE_EQ(e * 100, std::round(e * 100));
+  // The left side: the first arc's outer edge is along the traversal's
+  // radius, the second's inner edge is a point.
+  EXPECT_EQ(approx::outer_overhang(path, 0, 1, w, f), 0);
+}
+
+// A single turn has no overhang: the outer edge of an arc lies inside the
+// band of a radial traversal, and inner edges are left to the inner-edge
+// extensions (r200: a left arc of radius w/2 between two lines).
+TEST(OuterOverhang, NoneAroundASingleTurn) {
+  const double w = 400, f = 100;
+  const Path exact({0, 0}, {1, 0}, {LinePiece{200}, ArcPiece{200, Turn::left, 1, std::nullopt}, LinePiece{200}});
+  const approx::FloatPath path(exact, w);
+  for (const double s : {150.0, 199.0, 200.0, 230.0, 300.0, 514.0, 600.0}) {
+    EXPECT_EQ(approx::outer_overhang(path, s, 1, w, f), 0) << s;
+    EXPECT_EQ(approx::outer_overhang(path, s, -1, w, f), 0) << s;
+  }
+}
+
+// Traversals at every other junction of alternating half-width arcs (their
+// lines are parallel, 17 * 144/145 < f apart): gap-free by the exact
+// verifier with the outer-edge extensions, and not without them.
+TEST(OuterOverhang, EveryOtherJunctionIsGapFreeOnlyWithTheExtensions) {
+  const Rational w(145, 2), f = 17, a = (w - f) / 2;
+  const Path path = alternating_half_width_arcs(4);
+  const approx::FloatPath float_path(path, w.convert_to<double>());
+  approx::Route route;
+  for (const auto& [piece, offsets] : std::vector<std::pair<std::size_t, std::pair<Rational, Rational>>>{
+           {0, {-a, a}}, {2, {a, -a}}, {4, {-a, a}}}) {
+    const PathPosition at = piece == 4 ? path.end() : PathPosition{piece, 0};
+    route.stops.push_back(approx::route_stop(path, at, offsets.first));
+    route.stops.push_back(approx::route_stop(path, at, offsets.second));
+  }
+  const Corridor corridor(path, w);
+  const auto gap_free = [&](const approx::Route& r) {
+    return verify_spatial(corridor, approx::exact_plan(path, r, "test"), f).gap_free;
+  };
+  EXPECT_EQ(gap_free(route), Certainty::no);
+  EXPECT_EQ(gap_free(approx::with_outer_edge_extensions(float_path, w, f, route)), Certainty::yes);
 }
 
 }  // namespace

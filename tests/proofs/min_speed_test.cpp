@@ -1,7 +1,9 @@
-// The least-speed search: brackets with decimal ends.
+// The least-speed search: brackets with decimal ends, and a search that
+// steps past undecided verdicts.
 
 #include "planner/planner.h"
 #include "proofs/min_speed.h"
+#include "proofs/speed_bracket.h"
 
 #include <gtest/gtest.h>
 
@@ -29,6 +31,56 @@ TEST(MinSpeed, BracketEndsAreShortDecimalsWhenTheStartIsAThird) {
     const TemporalResult t = verify_temporal(corridor, plan, at, spatial, {});
     EXPECT_EQ(t.status == TemporalStatus::complete, complete) << to_exact_string(v);
   }
+}
+
+/// A synthetic monotone criterion: fails below 11.9, holds from 12.1, and
+/// undecided between (as a tangency the enclosures cannot separate). Counts
+/// its calls.
+struct UndecidedStretch {
+  int calls = 0;
+  Certainty operator()(const Rational& v) {
+    ++calls;
+    if (v < Rational(119, 10)) return Certainty::no;
+    return v >= Rational(121, 10) ? Certainty::yes : Certainty::undecided;
+  }
+};
+
+TEST(SpeedBracket, StepsPastAnUndecidedMidpoint) {
+  // The first midpoint, 12, is undecided: the bracket used to stay [10, 14].
+  UndecidedStretch stretch;
+  SpeedProbe probe([&](const Rational& v) { return stretch(v); });
+  SpeedBracket bracket{10, 14};
+  const std::string why = narrow_speed_bracket(bracket, Rational(1, 20), probe);
+  EXPECT_EQ(stretch(bracket.lo), Certainty::no);
+  EXPECT_EQ(stretch(bracket.hi), Certainty::yes);
+  EXPECT_LT(bracket.lo, Rational(119, 10));
+  EXPECT_GE(bracket.hi, Rational(121, 10));
+  EXPECT_LE(bracket.hi, Rational(122, 10)) << to_exact_string(bracket.hi);
+  // It stops: the stretch is 0.2 wide, wider than asked, and says why.
+  EXPECT_LE(stretch.calls, 16);
+  EXPECT_EQ(why.rfind("undecided at 12 m/s", 0), 0u) << why;
+}
+
+TEST(SpeedBracket, DecidedEverywhereBisectsToTheTolerance) {
+  SpeedProbe probe([](const Rational& v) { return v >= Rational(1213, 100) ? Certainty::yes : Certainty::no; });
+  SpeedBracket bracket{10, 14};
+  EXPECT_EQ(narrow_speed_bracket(bracket, Rational(1, 20), probe), "");
+  EXPECT_LE(bracket.hi - bracket.lo, Rational(1, 20));
+  EXPECT_LT(bracket.lo, Rational(1213, 100));
+  EXPECT_GE(bracket.hi, Rational(1213, 100));
+}
+
+TEST(SpeedBracket, UndecidedEverywhereKeepsTheBracketAndStops) {
+  int calls = 0;
+  SpeedProbe probe([&](const Rational&) {
+    ++calls;
+    return Certainty::undecided;
+  });
+  SpeedBracket bracket{10, 14};
+  EXPECT_FALSE(narrow_speed_bracket(bracket, Rational(1, 20), probe).empty());
+  EXPECT_EQ(bracket.lo, 10);
+  EXPECT_EQ(bracket.hi, 14);
+  EXPECT_LE(calls, SpeedProbe::kMaxUndecided + 1);
 }
 
 }  // namespace

@@ -4,23 +4,14 @@
 
 #include "app/io/json_document.h"
 #include "geometry/input_error.h"
+#include "input_error_text.h"
 
 #include <gtest/gtest.h>
-
-#include <functional>
 
 namespace clm {
 namespace {
 
-/// "field: rule" of the InputError the call throws.
-std::string error_of(const std::function<void()>& call) {
-  try {
-    call();
-  } catch (const InputError& e) {
-    return e.field() + ": " + e.rule();
-  }
-  return "(no error)";
-}
+using test::error_of;
 
 TEST(JsonDocument, NumbersKeepTheirLiteralText) {
   const JsonValue v = parse_json(R"([0.1, 1e-3, -7, 123456789012345678901234567890, 2.50])", "t");

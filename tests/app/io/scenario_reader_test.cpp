@@ -4,10 +4,9 @@
 
 #include "app/io/scenario_reader.h"
 #include "geometry/input_error.h"
+#include "input_error_text.h"
 
 #include <gtest/gtest.h>
-
-#include <functional>
 
 namespace clm {
 namespace {
@@ -18,14 +17,7 @@ Scenario read(const std::string& fields, const ScenarioOverrides& overrides = {}
   return read_scenario(parse_json("{" + kPath + (fields.empty() ? "" : ", ") + fields + "}", "s.json"), overrides);
 }
 
-std::string error_of(const std::function<void()>& call) {
-  try {
-    call();
-  } catch (const InputError& e) {
-    return e.field() + ": " + e.rule();
-  }
-  return "(no error)";
-}
+using test::error_of;
 
 const std::string kRequired = R"("w": 400, "f": 100, "v_gv": 5, "v_uav": 25)";
 
