@@ -81,13 +81,22 @@ class SearchGeometry {
     return 0;
   }
 
-  /// The distance between the traversal lines at s and t when they are
-  /// parallel (same direction), else infinity.
-  double parallel_spacing(double s, double t) const {
+  /// How far apart the traversal lines at s and t are, measured at the
+  /// band's two edges across their mean direction (the spacing when they
+  /// are parallel; the outer chord on an arc): the f-wide strips along the
+  /// two leave nothing between them when this is at most f.
+  double strip_separation(double s, double t) const {
     const XY a = path_.tangent(s), b = path_.tangent(t);
-    if (std::abs(a.x * b.y - a.y * b.x) > 1e-9 || a.x * b.x + a.y * b.y <= 0) return kInfinity;
-    const XY p = path_.point(s, 0), q = path_.point(t, 0);
-    return std::abs((q.x - p.x) * a.x + (q.y - p.y) * a.y);
+    XY mean{a.x + b.x, a.y + b.y};
+    const double norm = std::hypot(mean.x, mean.y);
+    if (norm < 1e-9) return kInfinity;  // opposite directions
+    mean = {mean.x / norm, mean.y / norm};
+    double out = 0;
+    for (const double offset : {lo_, hi_}) {
+      const XY p = path_.point(s, offset), q = path_.point(t, offset);
+      out = std::max(out, std::abs((q.x - p.x) * mean.x + (q.y - p.y) * mean.y));
+    }
+    return out;
   }
 
   /// Every arc of [a, b] keeps a radius of at least f/2 at this offset.
@@ -295,15 +304,14 @@ class Search {
     for (const double j : junctions_) {
       if (j > s + tolerance::kSearchPositionMeters && j < reach - tolerance::kSearchPositionMeters) positions.push_back(j);
     }
-    // Junctions beyond the chord rule's reach whose traversal line is
-    // parallel to this one and less than f from it: where arcs of radius
-    // w/2 alternate (worst_alternating_chord), the lines at every other
-    // junction are 17 * 144/145 apart, but the one between meets both at
-    // the inner point, so the chord rule stops at every junction (twice the
-    // length). Parallel f-wide strips leave no gap between them.
+    // Junctions beyond the chord rule's reach whose strip meets this one's:
+    // where arcs of radius w/2 alternate (worst_alternating_chord), the
+    // lines at every other junction are parallel and 17 * 144/145 apart,
+    // but the one between meets both at the inner point, so the chord rule
+    // (end to end) stops at every junction, twice the length.
     for (const double j : junctions_) {
       if (j < reach + tolerance::kSearchPositionMeters || j > s + kJunctionReach * f) continue;
-      if (geometry_.parallel_spacing(s, j) <= f * (1 - kChordMargin)) positions.push_back(j);
+      if (geometry_.strip_separation(s, j) <= f * (1 - kChordMargin)) positions.push_back(j);
     }
     if (end_cover_ > s + tolerance::kSearchPositionMeters && end_cover_ <= reach) positions.push_back(end_cover_);
     std::sort(positions.begin(), positions.end());

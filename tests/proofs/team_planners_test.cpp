@@ -51,12 +51,14 @@ TemporalResult temporal_at(const Scenario& sc, const TeamPlan& team, const Ratio
 }
 
 /// The least certified complete speed of a team, to 1/20 m/s.
-Rational least_speed_of(const Scenario& sc, const TeamPlan& team) {
+SpeedBracket bracket_of(const Scenario& sc, const TeamPlan& team) {
   const Corridor corridor(sc.path, sc.w);
   const MinSpeedResult r = min_speed(corridor, team, sc, spatial_of(sc, team), SpeedCriterion::complete, Rational(1, 20));
   EXPECT_TRUE(r.bracket.has_value()) << r.reason;
-  return r.bracket ? r.bracket->hi : Rational(0);
+  return r.bracket ? *r.bracket : SpeedBracket{0, 0};
 }
+
+Rational least_speed_of(const Scenario& sc, const TeamPlan& team) { return bracket_of(sc, team).hi; }
 
 class TeamSearchPlanners : public ::testing::Test {
  protected:
@@ -78,9 +80,9 @@ TEST_F(TeamSearchPlanners, LeastSpeedTeamIsCertifiedCompleteAtItsClaim) {
 
 TEST_F(TeamSearchPlanners, LeastSpeedTeamIsNoSlowerThanTheFixedLaneStrategies) {
   const Scenario sc = team_curve(10);
-  const Rational ours = least_speed_of(sc, *least_speed_);
-  // The claim is the upper end of a bracket 1/20 wide; so is ours.
-  EXPECT_LE(ours, *least_speed_->claims.complete_at);
+  // The claim holds, so the least speed is at most the claim, and the
+  // failing end of an independent bracket lies below it.
+  EXPECT_LT(bracket_of(sc, *least_speed_).lo, *least_speed_->claims.complete_at);
   for (const std::string name : {"clm-certified", "clm-balanced"}) {
     const Rational theirs = least_speed_of(sc, make_any_planner(name)->plan_team(sc));
     EXPECT_LE(*least_speed_->claims.complete_at, theirs + Rational(1, 20))
@@ -109,8 +111,9 @@ TEST(TeamSearchPlannersTest, RouteSearchInEachLaneIsCertifiedAgainAndBeatsFixedL
   EXPECT_NE(team.claims.best.find("route search in each lane"), std::string::npos) << team.claims.best;
   EXPECT_EQ(spatial_of(sc, team).gap_free, Certainty::yes);
   EXPECT_EQ(temporal_at(sc, team, *team.claims.complete_at, true).status, TemporalStatus::complete);
-  const Rational ours = least_speed_of(sc, team);
-  EXPECT_LE(ours, *team.claims.complete_at);
+  const SpeedBracket bracket = bracket_of(sc, team);
+  EXPECT_LT(bracket.lo, *team.claims.complete_at);
+  const Rational ours = bracket.hi;
   for (const std::string name : {"clm-certified", "clm-balanced"}) {
     const Rational theirs = least_speed_of(sc, make_any_planner(name)->plan_team(sc));
     EXPECT_LT(ours, theirs - 1) << "least-speed " << to_exact_string(ours) << " vs " << name << " " << to_exact_string(theirs);
