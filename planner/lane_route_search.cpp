@@ -54,6 +54,7 @@ std::vector<LaneRoutePlan> lane_route_plans(const Scenario& scenario, const Offs
   options.v_uav = scenario.v_uav.convert_to<double>();
   options.offsets = lane_offsets(lane, scenario.f);
   options.keep = keep;
+  options.junction_skips = false;  // see RouteSearchOptions
   // Prefixes priced by clm-certified's plan of the lane.
   options.reference = float_legs_of(certified_lane_plan(scenario, lane, planner));
   std::vector<approx::SearchedRoute> routes = approx::search_routes(model, scenario, options);
@@ -70,8 +71,8 @@ std::vector<LaneRoutePlan> lane_route_plans(const Scenario& scenario, const Offs
   for (const auto& route : routes) {
     if (out.size() == keep) break;
     // Only the lanes at the corridor's sides reach +-(w - f)/2, where the
-    // edge extensions apply.
-    const auto extended = approx::with_edge_extensions(scenario.path, model.path(), scenario.w, scenario.f, route.route);
+    // inner edge extensions apply.
+    const auto extended = approx::with_inner_edge_extensions(scenario.path, scenario.w, scenario.f, route.route);
     Plan plan = approx::exact_plan(scenario.path, extended, planner);
     const bool seen = std::any_of(out.begin(), out.end(), [&](const LaneRoutePlan& p) { return p.plan == plan; });
     if (!seen) out.push_back({std::move(plan), route.least_speed});

@@ -44,22 +44,28 @@ class SearchGeometry {
 
   /// The same for the band between offsets lo and hi.
   double band_chord_position(double s, double limit, double lo_edge, double hi_edge) const {
-    const double d = path_.length(), step = limit / 16;
-    const auto chord = [&](double a, double b) { return band_chord(a, b, lo_edge, hi_edge); };
+    return march(s, path_.length(), limit, [&](double a, double b) { return band_chord(a, b, lo_edge, hi_edge); });
+  }
+
+  /// The largest t in (s, end] with measure(s, t) <= limit (end when it
+  /// never exceeds it): marched in steps of limit/16, then bisected.
+  template <class Measure>
+  double march(double s, double end, double limit, const Measure& measure) const {
+    const double step = limit / 16;
     double ok = s;
-    while (true) {
-      const double next = std::min(d, ok + step);
-      if (chord(s, next) > limit) {
+    while (ok < end) {
+      const double next = std::min(end, ok + step);
+      if (measure(s, next) > limit) {
         double lo = ok, hi = next;
         for (int i = 0; i < 50; ++i) {
           const double mid = (lo + hi) / 2;
-          (chord(s, mid) > limit ? hi : lo) = mid;
+          (measure(s, mid) > limit ? hi : lo) = mid;
         }
         return lo;
       }
-      if (next >= d) return d;
       ok = next;
     }
+    return end;
   }
 
   /// The least s whose traversal covers the end line: chord to D(d) <= f/2.
@@ -310,6 +316,7 @@ class Search {
     // but the one between meets both at the inner point, so the chord rule
     // (end to end) stops at every junction, twice the length.
     for (const double j : junctions_) {
+      if (!options_.junction_skips) break;
       if (j < reach + tolerance::kSearchPositionMeters || j > s + kJunctionReach * f) continue;
       if (geometry_.strip_separation(s, j) <= f * (1 - kChordMargin)) positions.push_back(j);
     }
@@ -550,7 +557,7 @@ class Search {
   /// The signed outer-edge extension of a traversal end at offset a and
   /// arc length s (0 unless a is an extreme offset), memoised per cm.
   double outer_extension(double s, double a) {
-    if (a != extreme_ && a != -extreme_) return 0;
+    if (!options_.junction_skips || (a != extreme_ && a != -extreme_)) return 0;
     const int side = a > 0 ? 1 : -1;
     const long long key = std::llround(s * 100) * 2 + (side > 0);
     const auto it = overhangs_.find(key);

@@ -44,6 +44,12 @@ struct RouteSearchOptions {
   /// `lane_block_max_radius`. Empty: none.
   std::vector<double> lane_block_lengths = {};
   double lane_block_max_radius = 0;
+  /// Junctions beyond the chord rule's reach as traversal positions when
+  /// the two strips meet, and traversal ends flown out by outer_overhang
+  /// (route.h), as with_outer_edge_extensions flies them. Off in a team's
+  /// lanes: worst_alternating_chord's K = 2 team certified 14.08 m/s with
+  /// them, 12.88 without.
+  bool junction_skips = true;
   /// How many complete routes to return, best first.
   std::size_t keep = 8;
   /// A plan whose progress (length flown against area covered) prices the

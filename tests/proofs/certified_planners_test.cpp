@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <variant>
 
@@ -110,6 +111,35 @@ TEST_F(CertifiedPlanners, LeastSpeedFliesLaneBlocksOnATightCurve) {
   EXPECT_GE(lanes_back, 1u);
   const Rational ours = certified_least_speed(sc, *least_speed_);
   EXPECT_LE(ours, Rational(22)) << "least-speed " << to_exact_string(ours);
+}
+
+// Alternating arcs of radius w/2 (the first 8 of worst_alternating_chord):
+// the lines at every other junction are parallel and under f apart, and
+// least-speed's plan flies traversals at about every other junction only
+// (junction skips, with outer-edge extensions), certified complete again
+// here and much faster than clm-certified's traversal at every junction.
+TEST(CertifiedPlannersTest, LeastSpeedSkipsJunctionsWhereHalfWidthArcsAlternate) {
+  std::vector<Piece> pieces;
+  for (int i = 0; i < 8; ++i) {
+    pieces.push_back(ArcPiece{Rational(145, 4), i % 2 == 0 ? Turn::right : Turn::left, Rational(17, 144), std::nullopt});
+  }
+  const Scenario sc{"alternating", Path({0, 0}, {1, 0}, pieces), Rational(145, 2), 17, 5, 25};
+  const Plan ours = LeastSpeedPlanner().plan(sc);
+  ASSERT_TRUE(ours.claims.complete_at.has_value()) << ours.claims.fallback;
+  EXPECT_TRUE(certified_complete_at(sc, ours, *ours.claims.complete_at));
+  const Plan theirs = ClmCertifiedPlanner().plan(sc);
+  const Rational v_ours = certified_least_speed(sc, ours), v_theirs = certified_least_speed(sc, theirs);
+  EXPECT_LT(v_ours, v_theirs - 5) << "least-speed " << to_exact_string(v_ours) << " vs clm-certified " << to_exact_string(v_theirs);
+  const auto positions = [](const Plan& plan) {
+    std::vector<PathPosition> out;
+    for (const auto& at : plan.traversals) {
+      if (std::find(out.begin(), out.end(), at) == out.end()) out.push_back(at);
+    }
+    return out.size();
+  };
+  // clm-certified crosses at all 9 junctions; least-speed at 6 positions
+  // (measured 2026-12-16).
+  EXPECT_LE(positions(ours) + 3, positions(theirs)) << positions(ours) << " vs " << positions(theirs);
 }
 
 TEST_F(CertifiedPlanners, LowerBoundHoldsBelowEveryCertifiedSpeed) {
