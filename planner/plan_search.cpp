@@ -155,6 +155,14 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
     options.lane_block_lengths = kLaneBlockLengths;
     options.lane_block_max_radius = scenario.w.convert_to<double>();
   }
+  // Junction skips and their outer-edge extensions for least speed only:
+  // for coverage they cost worst_alternating_chord at 20 m/s 1.4 points
+  // (75.1 % -> 73.7 %).
+  options.junction_skips = objective == approx::SearchObjective::least_speed;
+  const auto extended = [&](const approx::Route& route) {
+    return options.junction_skips ? approx::with_edge_extensions(scenario.path, coarse.path(), scenario.w, scenario.f, route)
+                                  : approx::with_inner_edge_extensions(scenario.path, scenario.w, scenario.f, route);
+  };
   const Plan reference = ClmCertifiedPlanner().plan(scenario);
   options.reference = float_legs_of(reference);
   const auto search_twice = [&](approx::RouteSearchOptions o) {
@@ -204,14 +212,12 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
       std::to_string(options.beam_width) + widths_text(wide) + " on a " + std::to_string(static_cast<int>(std::lround(f * kSearchSpacing))) +
       " m sample grid, ranked on a " + std::to_string(static_cast<int>(std::lround(f * kRankingSpacing))) + " m grid";
   for (const auto& route : routes) {
-    const auto extended = approx::with_edge_extensions(scenario.path, coarse.path(), scenario.w, scenario.f, route.route);
-    out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended, name), v,
+    out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended(route.route), name), v,
                                           tight ? "route search, lane blocks" : "route search"));
     out.candidates.back().lane_blocks = tight;
   }
   for (const auto& route : plain_routes) {
-    const auto extended = approx::with_edge_extensions(scenario.path, coarse.path(), scenario.w, scenario.f, route.route);
-    out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended, name), v, "route search"));
+    out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended(route.route), name), v, "route search"));
   }
   // Conformal combs, per-piece reaches by coordinate descent.
   for (const bool junctions : {false, true}) {
@@ -219,16 +225,14 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
     // The last few improvements (the best is last).
     const std::size_t from = combs.size() > 3 ? combs.size() - 3 : 0;
     for (std::size_t k = from; k < combs.size(); ++k) {
-      const auto extended = approx::with_edge_extensions(scenario.path, coarse.path(), scenario.w, scenario.f, combs[k]);
-      out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended, name), v,
+      out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended(combs[k]), name), v,
                                             junctions ? "conformal comb, junction traversals" : "conformal comb"));
     }
   }
   // Conformal routes with the head start used, as seeds.
   for (const bool junctions : {false, true}) {
     const auto route = approx::conformal_route(coarse, scenario, junctions);
-    const auto extended = approx::with_edge_extensions(scenario.path, coarse.path(), scenario.w, scenario.f, route);
-    out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended, name), v,
+    out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended(route), name), v,
                                           junctions ? "conformal, junction traversals, head start used"
                                                     : "conformal, chord rule only, head start used"));
   }
