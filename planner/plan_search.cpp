@@ -20,6 +20,10 @@ constexpr double kSearchSpacing = 1.0 / 25;
 constexpr double kRankingSpacing = 1.0 / 50;
 /// Lane block lengths the least-speed search proposes, arc length in f.
 const std::vector<double> kLaneBlockLengths = {1.0, 1.5, 2.0, 3.0, 4.0};
+/// Beam width of the coverage search: at 20 m/s, against 64, r200 88.72 %
+/// (88.22), r400 90.04 (88.49), r600 88.12 (87.56), worst_alternating_chord
+/// 85.29 (84.87), the others equal; at 15 m/s within 0.9 points either way.
+constexpr std::size_t kCoverageBeamWidth = 96;
 /// Beam widths of the search with lane blocks (besides the default 64):
 /// r400's best route by the model is 25.21 m/s at width 64, 24.75 at 96;
 /// r200's 23.79 at 64, 23.91 at 96, 25.16 at 48.
@@ -146,6 +150,7 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
   const approx::CoverModel fine(scenario, f * kRankingSpacing);
   approx::RouteSearchOptions options;
   options.objective = objective;
+  if (objective == approx::SearchObjective::timely_area) options.beam_width = kCoverageBeamWidth;
   options.v_uav = v;
   options.offsets = approx::default_offsets(scenario, objective == approx::SearchObjective::timely_area);
   if (objective == approx::SearchObjective::timely_area) options.skip_factors = {1.5, 2.0};
@@ -155,13 +160,26 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
     options.lane_block_lengths = kLaneBlockLengths;
     options.lane_block_max_radius = scenario.w.convert_to<double>();
   }
-  // Junction skips and their outer-edge extensions for least speed only:
-  // for coverage they cost worst_alternating_chord at 20 m/s 1.4 points
-  // (75.1 % -> 73.7 %).
-  options.junction_skips = objective == approx::SearchObjective::least_speed;
+  // Junction skips and their outer-edge extensions for both objectives:
+  // with the coverage score of route_search.cpp (given-up strips and the
+  // sweep bound) they gain worst_alternating_chord at 20 m/s 84.60 % ->
+  // 84.87 % (with the score before, they cost it 75.1 % -> 73.7 %).
+  options.junction_skips = true;
   const auto extended = [&](const approx::Route& route) {
-    return options.junction_skips ? approx::with_edge_extensions(scenario.path, coarse.path(), scenario.w, scenario.f, route)
-                                  : approx::with_inner_edge_extensions(scenario.path, scenario.w, scenario.f, route);
+    return approx::with_edge_extensions(scenario.path, coarse.path(), scenario.w, scenario.f, route);
+  };
+  // Each route's plan with its edge extensions (gap-free where the route's
+  // traversals meet at the inner edge), and for coverage also without: a
+  // coverage route that leaves out a stretch of the inner edge extends the
+  // ends beside it over the whole bulge between them (on r1000 at 15 m/s,
+  // 83-334 m out and back), flight it cannot spare. The finer model ranks
+  // the two.
+  const auto add_candidates = [&](const approx::Route& route, const std::string& origin, bool lane_blocks) {
+    out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended(route), name), v, origin));
+    out.candidates.back().lane_blocks = lane_blocks;
+    if (objective != approx::SearchObjective::timely_area) return;
+    out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, route, name), v, origin + ", no edge extensions"));
+    out.candidates.back().lane_blocks = lane_blocks;
   };
   const Plan reference = ClmCertifiedPlanner().plan(scenario);
   options.reference = float_legs_of(reference);
@@ -211,30 +229,22 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
       "), beam search of width " +
       std::to_string(options.beam_width) + widths_text(wide) + " on a " + std::to_string(static_cast<int>(std::lround(f * kSearchSpacing))) +
       " m sample grid, ranked on a " + std::to_string(static_cast<int>(std::lround(f * kRankingSpacing))) + " m grid";
-  for (const auto& route : routes) {
-    out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended(route.route), name), v,
-                                          tight ? "route search, lane blocks" : "route search"));
-    out.candidates.back().lane_blocks = tight;
-  }
-  for (const auto& route : plain_routes) {
-    out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended(route.route), name), v, "route search"));
-  }
+  for (const auto& route : routes) add_candidates(route.route, tight ? "route search, lane blocks" : "route search", tight);
+  for (const auto& route : plain_routes) add_candidates(route.route, "route search", false);
   // Conformal combs, per-piece reaches by coordinate descent.
   for (const bool junctions : {false, true}) {
     auto combs = comb_descent(coarse, scenario, objective, v, junctions);
     // The last few improvements (the best is last).
     const std::size_t from = combs.size() > 3 ? combs.size() - 3 : 0;
     for (std::size_t k = from; k < combs.size(); ++k) {
-      out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended(combs[k]), name), v,
-                                            junctions ? "conformal comb, junction traversals" : "conformal comb"));
+      add_candidates(combs[k], junctions ? "conformal comb, junction traversals" : "conformal comb", false);
     }
   }
   // Conformal routes with the head start used, as seeds.
   for (const bool junctions : {false, true}) {
-    const auto route = approx::conformal_route(coarse, scenario, junctions);
-    out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended(route), name), v,
-                                          junctions ? "conformal, junction traversals, head start used"
-                                                    : "conformal, chord rule only, head start used"));
+    add_candidates(approx::conformal_route(coarse, scenario, junctions),
+                   junctions ? "conformal, junction traversals, head start used" : "conformal, chord rule only, head start used",
+                   false);
   }
   // The clm-certified plan itself competes (the certifier falls back to it
   // anyway), so that a search that finds nothing better says so.

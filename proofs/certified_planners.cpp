@@ -134,6 +134,10 @@ CoverageVerdict certify_coverage(const Scenario& scenario, const Corridor& corri
   return coverage_verdict(scenario, corridor, plan, spatial, options);
 }
 
+/// max-coverage also verifies least-speed's plan once the coverage search's
+/// best certified coverage reaches this percent.
+const Rational kLeastSpeedFromPercent = 95;
+
 const PlanCandidate* find_origin(const PlanSearchResult& search, const std::string& origin) {
   for (const auto& c : search.candidates) {
     if (c.origin == origin) return &c;
@@ -251,6 +255,25 @@ Plan MaxCoveragePlanner::plan(const Scenario& scenario) const {
       best_verdict = v;
     }
   }
+  // Near complete, least-speed's plan may be complete at v_uav: its search
+  // has lane blocks and junction skips, the coverage search neither (on
+  // r200 at 25 m/s the coverage search's best is 97.9 %, least-speed's plan
+  // complete from 23.86 m/s). It costs least-speed's planning time, so only
+  // from kLeastSpeedFromPercent on.
+  const auto lo_of = [](const CoverageVerdict& v) { return v.percent ? v.percent->first : Rational(-1); };
+  const Rational so_far = std::max(lo_of(best_verdict), lo_of(base_verdict));
+  std::string origin;
+  if (!search.candidates.empty() && so_far >= kLeastSpeedFromPercent && so_far < 100) {
+    Plan plan = LeastSpeedPlanner(options_).plan(scenario);
+    plan.claims = {};
+    ++verified;
+    CoverageVerdict v = certify_coverage(scenario, corridor, plan, options_, GapRepair::off);
+    if (v.percent && v.percent->first > so_far) {
+      best = std::move(plan);
+      best_verdict = v;
+      origin = "least-speed's plan; ";
+    }
+  }
 
   const bool searched = !search.candidates.empty();
   const bool wins = best && (!base_verdict.percent || best_verdict.percent->first > base_verdict.percent->first);
@@ -271,7 +294,7 @@ Plan MaxCoveragePlanner::plan(const Scenario& scenario) const {
   const auto percent_text = [](const CoverageVerdict& v) {
     return v.percent ? "[" + decimal(v.percent->first) + ", " + decimal(v.percent->second) + "] %" : "none (" + v.reason + ")";
   };
-  claims.best = "coverage " + percent_text(verdict) + " (certified)" +
+  claims.best = (wins ? origin : std::string()) + "coverage " + percent_text(verdict) + " (certified)" +
                 (wins ? "; clm-certified " + percent_text(base_verdict) : std::string());
   if (!wins) {
     if (!searched) {

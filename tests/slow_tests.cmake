@@ -18,6 +18,8 @@ set(clm_slow_tests
     "CertifiedPlanners.LowerBoundHoldsBelowEveryCertifiedSpeed" 39
     "PlanSwaths.TemporalVerifierGivesTheSameResultWithTheSpatialSwathsOrItsOwn" 36
     "CertifiedPlanners.AFalseClaimIsFoundOut" 31
+    "CertifiedPlannersTest.MaxCoverageComesNearTheSweepCeilingOnAWideArc" 30
+    "CertifiedPlannersTest.MaxCoverageNearCompleteIsCompleteWhereLeastSpeedIs" 29
     "TeamSearchPlannersTest.MaxCoverageTeamIsCertifiedAtItsClaimAndCoversNoLessThanBalancedLanes" 29
     "DataScenarios/GoldenReport.FiguresAgreeWithAnIndependentModel/random  # GetParam() = \"random\"" 29
     "CertifiedPlanners.LeastSpeedPlanIsCertifiedCompleteAtItsClaim" 28

@@ -29,6 +29,8 @@ CoverModel::CoverModel(const Scenario& scenario, double spacing, double lo, doub
   const std::size_t ns = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(d / spacing)));
   const std::size_t na = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil((hi - lo) / spacing)));
   const double hs = d / ns, ha = (hi - lo) / na;
+  per_station_ = na;
+  station_spacing_ = hs;
   double lx = 1e300, ly = 1e300, hx = -1e300, hy = -1e300;
   for (std::size_t i = 0; i < ns; ++i) {
     const double s = (i + 0.5) * hs;

@@ -36,7 +36,8 @@ class CoverModel {
  public:
   static constexpr float kNever = std::numeric_limits<float>::infinity();
 
-  /// Samples on a grid of `spacing` metres in path coordinates (s, offset).
+  /// Samples on a grid of `spacing` metres in path coordinates (s, offset),
+  /// station by station: sample k is at station k / per_station().
   CoverModel(const Scenario& scenario, double spacing);
   /// The same over the band of offsets [lo, hi] only (one UAV's lane of a
   /// team: a lane's search needs only its own points covered).
@@ -52,6 +53,10 @@ class CoverModel {
   double v_gv() const { return v_gv_; }
   double t0() const { return t0_; }
   double corridor_area() const { return area_; }
+  /// Samples per station (one per offset), and the stations' spacing along
+  /// the path (station i is at arc length (i + 1/2) station_spacing()).
+  std::size_t per_station() const { return per_station_; }
+  double station_spacing() const { return station_spacing_; }
 
   CoverState empty_state() const;
   /// Flies `leg` after the prefix in `state`.
@@ -83,6 +88,8 @@ class CoverModel {
   double w_, f_, v_gv_, t0_;
   double lo_, hi_;
   double area_ = 0;
+  std::size_t per_station_ = 1;
+  double station_spacing_ = 0;
   std::vector<Sample> samples_;
   std::vector<std::size_t> by_expiry_;
   mutable std::vector<char> scratch_;  // marks, all zero between calls

@@ -122,6 +122,28 @@ class SearchGeometry {
   double lo_, hi_, f_;
 };
 
+/// Whether a point lies behind the traversal line at arc length `next` by
+/// more than half a footprint (beyond reach of every later leg of a route
+/// that only moves forward along the path).
+class BehindTest {
+ public:
+  BehindTest(const FloatPath& path, double next, double f)
+      : p_(path.point(next, 0)), t_(path.tangent(next)), piece_(path.pieces()[path.piece_at(next)]), reach_(f / 2 + 1) {}
+
+  bool operator()(const XY& x) const {
+    const double along = (x.x - p_.x) * t_.x + (x.y - p_.y) * t_.y;
+    if (along < -reach_) return true;
+    if (!piece_.arc) return false;
+    const double cx = x.x - piece_.center.x, cy = x.y - piece_.center.y;
+    return cx * (p_.x - piece_.center.x) + cy * (p_.y - piece_.center.y) < 0 && std::hypot(cx, cy) > reach_;
+  }
+
+ private:
+  XY p_, t_;
+  const FloatPiece& piece_;
+  double reach_;
+};
+
 /// A route prefix: stops (arc length, offset index) and its cover state.
 struct Node {
   std::vector<std::pair<double, std::size_t>> stops;
@@ -169,6 +191,7 @@ class Search {
     for (const auto& s : model.samples()) total_area_ += s.weight;
     for (const auto& piece : model.path().pieces()) junctions_.push_back(piece.s0);
     build_reference();
+    build_sweep_bound();
   }
 
   std::vector<SearchedRoute> run() {
@@ -235,6 +258,33 @@ class Search {
       area += sample.weight;
     }
     checkpoints_.push_back({area, t_end_});
+  }
+
+  /// timely_area: suffix maxima over the checkpoints of A(T) - f v T, for
+  /// the future-loss bound of sweep_bound_loss.
+  void build_sweep_bound() {
+    const double rate = model_.f() * options_.v_uav;
+    sweep_suffix_max_.assign(checkpoints_.size() + 1, -kInfinity);
+    for (std::size_t i = checkpoints_.size(); i-- > 0;) {
+      const auto& [area, expiry] = checkpoints_[i];
+      sweep_suffix_max_[i] = std::max(sweep_suffix_max_[i + 1], area - rate * expiry);
+    }
+  }
+
+  /// timely_area: area a prefix will certainly map late or never, beyond
+  /// what it has already lost or given up. A footprint sweeps at most f per
+  /// metre, so from the prefix's time `now` to T it maps at most f v (T -
+  /// now) of the area not yet counted that expires by T; every counted
+  /// sample (mapped in time, lost or given up: `counted` in all) expires
+  /// before T_front, the deadline's time at a footprint past the last
+  /// traversal, so for T >= T_front the uncounted area expiring by T is
+  /// A(T) - counted (see given_up_area for what it gains).
+  double sweep_bound_loss(double flown, double next, double counted) const {
+    const double t_front = model_.t0() + (next + model_.f()) / model_.v_gv();
+    const auto it = std::lower_bound(checkpoints_.begin(), checkpoints_.end(), t_front,
+                                     [](const std::pair<double, double>& c, double t) { return c.second < t; });
+    const double best = sweep_suffix_max_[static_cast<std::size_t>(it - checkpoints_.begin())];
+    return std::max(0.0, best + model_.f() * flown - counted);
   }
 
   /// Reference length flown when it has covered `area` (linear between legs;
@@ -510,27 +560,17 @@ class Search {
     const double least_uncovered = child.cursor < order.size() ? samples[order[child.cursor]].expiry : kInfinity;
     // An uncovered sample behind the new traversal line by more than half a
     // footprint can only be mapped by flying back: the search never does.
+    const BehindTest behind(path, next, model_.f());
     bool hopeless = false;
-    {
-      const XY p = path.point(next, 0), t = path.tangent(next);
-      const FloatPiece& piece = path.pieces()[path.piece_at(next)];
-      const double limit = model_.t0() + next / model_.v_gv();
-      for (std::size_t j = child.cursor; j < order.size() && samples[order[j]].expiry <= limit; ++j) {
-        const std::size_t k = order[j];
-        if (covered(k)) continue;
-        const XY& x = samples[k].point;
-        const double along = (x.x - p.x) * t.x + (x.y - p.y) * t.y;
-        bool behind = along < -model_.f() / 2 - 1;
-        if (piece.arc) {
-          const double cx = x.x - piece.center.x, cy = x.y - piece.center.y;
-          if (cx * (p.x - piece.center.x) + cy * (p.y - piece.center.y) < 0 && std::hypot(cx, cy) > model_.f() / 2 + 1) behind = true;
-        }
-        if (behind) {
-          hopeless = true;
-          break;
-        }
+    const double limit = model_.t0() + next / model_.v_gv();
+    for (std::size_t j = child.cursor; j < order.size() && samples[order[j]].expiry <= limit; ++j) {
+      const std::size_t k = order[j];
+      if (!covered(k) && behind(samples[k].point)) {
+        hopeless = true;
+        break;
       }
     }
+    double given_up = 0;
     if (options_.objective == SearchObjective::timely_area) {
       // Uncovered samples expiring before flown / v can only be mapped late.
       while (child.lost_cursor < order.size() && v * samples[order[child.lost_cursor]].expiry < child.flown) {
@@ -538,6 +578,7 @@ class Search {
         if (!covered(k)) child.lost += samples[k].weight;
         ++child.lost_cursor;
       }
+      if (hopeless) given_up = given_up_area(node.state, child, next, behind);
     }
     for (const auto& [k, d] : child.covered) marks_[k] = 0;
     child.terminal = next >= end_cover_ - tolerance::kSearchPositionMeters;
@@ -548,10 +589,44 @@ class Search {
       child.score = hopeless ? kInfinity : std::max({child.max_ratio, child.flown / least_uncovered, projected});
       if (child.terminal && child.cursor < order.size()) child.score = kInfinity;
     } else {
-      child.score = -(total_area_ - child.lost) - 1e-6 * child.timely;
+      // An upper bound on the area the route can still map in time (lower
+      // scores are better).
+      const double counted = child.timely + child.lost + given_up;
+      const double future = sweep_bound_loss(child.flown, next, counted);
+      child.score = -(total_area_ - child.lost - given_up - future) - 1e-6 * child.timely;
       if (child.terminal) child.score = -child.timely;
     }
     return child;
+  }
+
+  /// timely_area: the area of the samples not yet expired at the child's
+  /// time, not covered, and behind its last traversal (the search never
+  /// flies back, so they are lost too, though `lost` counts them only once
+  /// they expire). Not accumulated: recounted per child over the stations
+  /// from the deadline's position at that time to the traversal. Without it
+  /// a prefix that skips a strip looks free until the strip expires; without
+  /// sweep_bound_loss one that falls behind looks free until what it cannot
+  /// reach expires. Neither alone helps: on a quarter circle of radius 1000
+  /// at 15 m/s each alone certifies 72.1 %, both 75.5 % (r1000: 70.7 %, both
+  /// 73.3 %). Call with marks_ still set for the child's newly covered
+  /// samples.
+  double given_up_area(const CoverState& parent_state, const Child& child, double next, const BehindTest& behind) const {
+    const auto& samples = model_.samples();
+    const std::size_t per = model_.per_station();
+    const double v = options_.v_uav, hs = model_.station_spacing();
+    // A sample's expiry is at most t0 + (its station's arc length) / v_gv.
+    const double deadline_at = (child.flown / v - model_.t0()) * model_.v_gv();
+    const std::size_t first = deadline_at <= hs ? 0 : static_cast<std::size_t>(deadline_at / hs) - 1;
+    const std::size_t last = std::min(samples.size() / per, static_cast<std::size_t>(next / hs) + 1);
+    const auto& parent = parent_state.distance;
+    double out = 0;
+    for (std::size_t i = first; i < last; ++i) {
+      for (std::size_t k = i * per; k < (i + 1) * per; ++k) {
+        if (parent[k] != CoverModel::kNever || marks_[k] || v * samples[k].expiry < child.flown) continue;
+        if (behind(samples[k].point)) out += samples[k].weight;
+      }
+    }
+    return out;
   }
 
   /// The signed outer-edge extension of a traversal end at offset a and
@@ -611,6 +686,7 @@ class Search {
   double t_end_ = 0;
   std::vector<std::pair<double, double>> reference_;    // (area covered, length flown)
   std::vector<std::pair<double, double>> checkpoints_;  // (area of A(s), expiry)
+  std::vector<double> sweep_suffix_max_;                 // timely_area: see build_sweep_bound
   double total_area_ = 0;
   double w_ = 0, extreme_ = 0;                      // the corridor's width, +-(w - f)/2
   std::unordered_map<long long, double> overhangs_;  // outer_overhang per (cm, side)

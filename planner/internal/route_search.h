@@ -47,9 +47,8 @@ struct RouteSearchOptions {
   /// Junctions beyond the chord rule's reach as traversal positions when
   /// the two strips meet, and traversal ends flown out by outer_overhang
   /// (route.h), as with_outer_edge_extensions flies them. Off in a team's
-  /// lanes and for coverage: worst_alternating_chord's K = 2 team
-  /// certified 14.08 m/s with them, 12.88 without, and its max-coverage
-  /// plan at 20 m/s 73.7 % against 75.1 %.
+  /// lanes: worst_alternating_chord's K = 2 team certified 14.08 m/s with
+  /// them, 12.88 without.
   bool junction_skips = true;
   /// How many complete routes to return, best first.
   std::size_t keep = 8;

@@ -194,6 +194,38 @@ TEST(CertifiedPlannersTest, MaxCoveragePlanIsCertifiedAtItsClaimAndBeatsClmCerti
   EXPECT_FALSE(ours.is_certainly_less_than(theirs)) << "max-coverage " << ours.text() << " vs clm-certified " << theirs.text();
 }
 
+// Too slow for the whole corridor (15 m/s, where f v = 1500 m^2/s against
+// w v_gv = 2000), on a quarter circle of radius 1000: a footprint sweeps at
+// most f per metre, so by the deadline's end t_end the UAV maps at most
+// f v t_end (the start square aside) of the corridor's w d, 79.2 % here.
+// max-coverage's plan, re-certified here, reaches at least 93 % of that
+// ceiling (75.46 % measured 2026-12-16). Before, the search's score counted
+// a strip it skipped as lost only once the strip expired, and its plans
+// extended traversal ends over the whole inner-edge bulge between far
+// neighbours: 71.3 % (either fix alone: 72.1 %), and on r1000 48.0 %.
+TEST(CertifiedPlannersTest, MaxCoverageComesNearTheSweepCeilingOnAWideArc) {
+  Path path({0, 0}, {1, 0}, {LinePiece{100}, ArcPiece{1000, Turn::left, 1, std::nullopt}, LinePiece{100}});
+  const Scenario sc{"wide arc", std::move(path), 400, 100, 5, 15};
+  const Plan plan = MaxCoveragePlanner().plan(sc);
+  const Interval ours = certified_coverage(sc, plan);
+  const double pi = std::acos(-1.0), d = 200 + 1000 * pi / 2, t_end = 100.0 / 5 + d / 5;
+  const double ceiling = 100 * 100 * 15 * t_end / (400 * d);
+  EXPECT_GT(ours.lo_rational().convert_to<double>(), 0.93 * ceiling) << ours.text() << " against a ceiling of " << ceiling;
+  // The start square is mapped at t = 0 without flying; the turns' corners
+  // add a little (the 1 point of slack).
+  const double start_square = 100.0 * 100 * 100 / (400 * d);
+  EXPECT_LT(ours.hi_rational().convert_to<double>(), ceiling + start_square + 1) << ours.text();
+}
+
+// Just above least-speed's certified speed on the tight curve (21.16 m/s,
+// measured 2026-12-16), max-coverage's plan is complete: near 100 % it also
+// verifies least-speed's plan, whose search the coverage search lacks.
+TEST(CertifiedPlannersTest, MaxCoverageNearCompleteIsCompleteWhereLeastSpeedIs) {
+  const Scenario sc = curve_scenario(22);
+  const Plan plan = MaxCoveragePlanner().plan(sc);
+  EXPECT_TRUE(certified_complete_at(sc, plan, sc.v_uav)) << plan.claims.best;
+}
+
 // With a finite horizon the search does not apply: the planner returns
 // clm-certified's plan, certified, and says so.
 TEST(CertifiedPlannersTest, NothingSearchedMeansClmCertifiedSaidSo) {
