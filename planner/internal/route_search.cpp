@@ -616,8 +616,11 @@ class Search {
     const double v = options_.v_uav, hs = model_.station_spacing();
     // A sample's expiry is at most t0 + (its station's arc length) / v_gv.
     const double deadline_at = (child.flown / v - model_.t0()) * model_.v_gv();
-    const std::size_t first = deadline_at <= hs ? 0 : static_cast<std::size_t>(deadline_at / hs) - 1;
     const std::size_t last = std::min(samples.size() / per, static_cast<std::size_t>(next / hs) + 1);
+    // (Compared as doubles first: at a tiny v_uav the deadline is far beyond
+    // the path, and no size_t holds its station.)
+    if (!(deadline_at / hs < static_cast<double>(last))) return 0;
+    const std::size_t first = deadline_at <= hs ? 0 : static_cast<std::size_t>(deadline_at / hs) - 1;
     const auto& parent = parent_state.distance;
     double out = 0;
     for (std::size_t i = first; i < last; ++i) {
