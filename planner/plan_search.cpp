@@ -160,11 +160,10 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
     options.lane_block_lengths = kLaneBlockLengths;
     options.lane_block_max_radius = scenario.w.convert_to<double>();
   }
-  // Junction skips and their outer-edge extensions for both objectives:
-  // with the coverage score of route_search.cpp (given-up strips and the
-  // sweep bound) they gain worst_alternating_chord at 20 m/s 84.60 % ->
-  // 84.87 % (with the score before, they cost it 75.1 % -> 73.7 %).
-  options.junction_skips = true;
+  // Junction skips (on by default) and their outer-edge extensions for both
+  // objectives: with the coverage score of route_search.cpp (given-up
+  // strips and the sweep bound) they gain worst_alternating_chord at 20 m/s
+  // 84.60 % -> 84.87 % (with the score before, they cost it 75.1 -> 73.7 %).
   const auto extended = [&](const approx::Route& route) {
     return approx::with_edge_extensions(scenario.path, coarse.path(), scenario.w, scenario.f, route);
   };

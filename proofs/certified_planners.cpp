@@ -256,7 +256,7 @@ Plan MaxCoveragePlanner::plan(const Scenario& scenario) const {
     }
   }
   // Near complete, least-speed's plan may be complete at v_uav: its search
-  // has lane blocks and junction skips, the coverage search neither (on
+  // has lane blocks, the coverage search none (on
   // r200 at 25 m/s the coverage search's best is 97.9 %, least-speed's plan
   // complete from 23.86 m/s). It costs least-speed's planning time, so only
   // from kLeastSpeedFromPercent on.

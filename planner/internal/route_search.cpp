@@ -607,7 +607,7 @@ class Search {
   /// a prefix that skips a strip looks free until the strip expires; without
   /// sweep_bound_loss one that falls behind looks free until what it cannot
   /// reach expires. Neither alone helps: on a quarter circle of radius 1000
-  /// at 15 m/s each alone certifies 72.1 %, both 75.5 % (r1000: 70.7 %, both
+  /// at 15 m/s each alone certifies 72.1 %, both 75.5 % (beam width 64) (r1000: 70.7 %, both
   /// 73.3 %). Call with marks_ still set for the child's newly covered
   /// samples.
   double given_up_area(const CoverState& parent_state, const Child& child, double next, const BehindTest& behind) const {

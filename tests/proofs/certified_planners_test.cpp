@@ -199,7 +199,7 @@ TEST(CertifiedPlannersTest, MaxCoveragePlanIsCertifiedAtItsClaimAndBeatsClmCerti
 // most f per metre, so by the deadline's end t_end the UAV maps at most
 // f v t_end (the start square aside) of the corridor's w d, 79.2 % here.
 // max-coverage's plan, re-certified here, reaches at least 93 % of that
-// ceiling (75.46 % measured 2026-12-16). Before, the search's score counted
+// ceiling (75.07 % measured 2026-12-16; 75.46 % with beam width 64 and no junction skips). Before, the search's score counted
 // a strip it skipped as lost only once the strip expired, and its plans
 // extended traversal ends over the whole inner-edge bulge between far
 // neighbours: 71.3 % (either fix alone: 72.1 %), and on r1000 48.0 %.
