@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace clm::approx {
@@ -51,35 +52,112 @@ Rational inner_bulge(const Path& path, const Rational& w, PathPosition p, PathPo
   return out;
 }
 
-/// The positions where the inner edge on one side (the extreme offset
-/// `offset`) meets the plan's footprints edge on: across moves ending at
-/// that offset, and the ends of moves along it.
-std::vector<PathPosition> inner_anchors(const Route& route, const Rational& offset) {
-  std::vector<PathPosition> out;
+/// An upper bound on a (1 - cos(dphi / 2)) for p and q on one arc turning
+/// toward `left` (dphi the angle between them): 1 - cos(x/2) = (1 - cos x)
+/// / (2 (1 + cos(x/2))) and cos(x/2) >= cos x on [0, pi]. None when they
+/// are on different pieces, or more than a right angle apart.
+std::optional<Rational> inner_half_bulge(const Path& path, const Rational& w, const PathPosition& p, const PathPosition& q,
+                                         bool left) {
+  if (p.piece != q.piece || !path.is_arc(p.piece)) return std::nullopt;
+  const ArcPiece& arc = path.arc(p.piece);
+  const Rational a = arc.radius - w / 2;
+  if ((arc.turn == Turn::left) != left || a <= 0) return std::nullopt;
+  const Rotation r0 = Rotation::from_tan_half(p.at), r1 = Rotation::from_tan_half(q.at);
+  const Rational c = r0.cos * r1.cos + r0.sin * r1.sin;
+  if (c <= 0) return std::nullopt;
+  return Rational(a * (1 - c) / (2 * (1 + c)));
+}
+
+/// Where the inner edge on one side (the extreme offset) meets the plan's
+/// footprints edge on: the positions of across moves ending at that offset
+/// (each gets an extension of its own), and the moves along it (whose
+/// swaths hold the inner edge between their ends).
+struct InnerAnchors {
+  std::vector<PathPosition> across;
+  std::vector<std::pair<PathPosition, PathPosition>> along;  ///< ordered ends
+};
+
+InnerAnchors inner_anchors(const Route& route, const Rational& offset) {
+  InnerAnchors out;
   for (std::size_t i = 0; i + 1 < route.stops.size(); ++i) {
     const RouteStop &a = route.stops[i], &b = route.stops[i + 1];
-    if (a.at == b.at && a.offset != b.offset && (a.offset == offset || b.offset == offset)) out.push_back(a.at);
-    if (a.at != b.at && a.offset == offset && b.offset == offset) out.insert(out.end(), {a.at, b.at});
+    if (a.at == b.at && a.offset != b.offset && (a.offset == offset || b.offset == offset)) out.across.push_back(a.at);
+    if (a.at != b.at && a.offset == offset && b.offset == offset) out.along.push_back(std::minmax(a.at, b.at));
   }
   return out;
+}
+
+/// Where `here` is on an arc and the anchor p on the line just before or
+/// after it, the line's inner edge between p's reach (f/2 from it: the
+/// footprint's) and the junction is also left to the end at `here`: a point
+/// u before the junction on that edge (the inner circle's tangent there)
+/// lies a (1 - cos phi) + u sin phi short of a rectangle along the radius
+/// at angle phi from the junction. This returns the u sin phi part (0 when p
+/// reaches the junction). Snapped positions stop a line traversal up to a
+/// centimetre short of f/2 before it.
+Rational junction_shortfall(const Path& path, const Rational& f, const PathPosition& p, const PathPosition& here) {
+  if (!path.is_arc(here.piece) || path.is_arc(p.piece)) return 0;
+  const Rotation at_here = Rotation::from_tan_half(here.at);
+  Rational u, sin_phi;
+  if (p.piece + 1 == here.piece) {  // the line, then the arc
+    u = std::get<LinePiece>(path.piece(p.piece)).length - p.at - f / 2;
+    sin_phi = at_here.sin;
+  } else if (here.piece + 1 == p.piece) {  // the arc, then the line
+    u = p.at - f / 2;
+    const Rotation at_end = Rotation::from_tan_half(path.at_limit(here.piece));
+    sin_phi = at_end.sin * at_here.cos - at_end.cos * at_here.sin;
+  } else {
+    return 0;
+  }
+  return u > 0 ? Rational(u * sin_phi) : Rational(0);
 }
 
 /// The bulge an across move's end at the extreme offset, at `here`, must
 /// cover toward its nearest anchors: its neighbours along the path, not in
 /// route order (a lane block flies back, so the traversal flown next may
-/// lie far ahead, and one flown long before may be beside it). On a
-/// monotone route these are its neighbours in route order.
-Rational anchored_bulge(const Path& path, const Rational& w, const std::vector<PathPosition>& anchors, const PathPosition& here,
+/// lie far ahead, and one flown long before may be beside it; on a
+/// monotone route these are its neighbours in route order). In general the
+/// largest bulge toward either. Where both lie on the same arc as `here`,
+/// each side needs less:
+/// - nothing where a move along the edge spans the gap (its swath holds
+///   the inner edge there, as a transfer between two traversals does);
+/// - half the gap's where the anchor is another across move's end: that
+///   one is extended too (by at least as much: its side toward `here` is
+///   the same gap), and each inner-edge point of the gap is within half of
+///   it from one of the two, inside that one's band (the inner chord is
+///   below the outer one, at most f);
+/// - else the whole gap's (a lane's end).
+/// On r600 this is 0.78 m out and back instead of 3.12 m at every
+/// traversal. Next to a junction the general rule stays, with the line's
+/// edge short of the junction added (junction_shortfall): there half the
+/// bulge left a 4.6e-5 m^2 sliver on r600 whose repair cost 52 m.
+Rational anchored_bulge(const Path& path, const Rational& w, const Rational& f, const InnerAnchors& anchors, const PathPosition& here,
                         bool left) {
   const PathPosition* before = nullptr;
   const PathPosition* after = nullptr;
-  for (const auto& p : anchors) {
+  const auto consider = [&](const PathPosition& p) {
     if (p < here && (!before || *before < p)) before = &p;
     if (here < p && (!after || p < *after)) after = &p;
-  }
+  };
+  for (const auto& p : anchors.across) consider(p);
+  for (const auto& [lo, hi] : anchors.along) consider(lo), consider(hi);
+  const bool on_one_arc = before && after && before->piece == here.piece && after->piece == here.piece;
+  const auto toward = [&](const PathPosition& p) -> Rational {
+    if (on_one_arc) {
+      const auto [lo, hi] = std::minmax(p, here);
+      for (const auto& [a, b] : anchors.along) {
+        if (!(lo < a) && !(b < hi)) return 0;
+      }
+      if (std::find(anchors.across.begin(), anchors.across.end(), p) != anchors.across.end()) {
+        if (const auto half = inner_half_bulge(path, w, here, p, left)) return *half;
+      }
+    }
+    const Rational bulge = inner_bulge(path, w, p, here, left);
+    return bulge > 0 ? Rational(bulge + junction_shortfall(path, f, p, here)) : bulge;
+  };
   Rational e = 0;
-  if (before) e = std::max(e, inner_bulge(path, w, *before, here, left));
-  if (after) e = std::max(e, inner_bulge(path, w, here, *after, left));
+  if (before) e = std::max(e, toward(*before));
+  if (after) e = std::max(e, toward(*after));
   return e;
 }
 
@@ -92,10 +170,10 @@ Route with_inner_edge_extensions(const Path& path, const Rational& w, const Rati
   for (std::size_t i = 0; i + 1 < route.stops.size(); ++i) {
     if (route.stops[i].at == route.stops[i + 1].at && route.stops[i].offset != route.stops[i + 1].offset) across.push_back(i);
   }
-  const std::vector<PathPosition> left = inner_anchors(route, extreme), right = inner_anchors(route, -extreme);
+  const InnerAnchors left = inner_anchors(route, extreme), right = inner_anchors(route, -extreme);
   const auto extension = [&](std::size_t k, const Rational& offset) -> Rational {
     if (offset != extreme && offset != -extreme) return 0;
-    return anchored_bulge(path, w, offset > 0 ? left : right, route.stops[across[k]].at, offset > 0);
+    return anchored_bulge(path, w, f, offset > 0 ? left : right, route.stops[across[k]].at, offset > 0);
   };
   // Each across move's extension at its end is flown on arriving there, so
   // that consecutive across moves (a step between lanes, then a traversal)

@@ -1,7 +1,7 @@
 // Routes in path coordinates (planner/internal/route.h): the inner-edge
 // extensions every traversal ending on the inner side of an arc gets, also
 // after two across moves in a row (a step between lanes, then a traversal:
-// the lane blocks of least-speed).
+// the lane blocks of least-speed), and how far they reach inside a fan.
 
 #include "planner/internal/route.h"
 
@@ -45,6 +45,81 @@ TEST(RouteExtensions, TraversalsAfterTwoAcrossMovesInARowAreExtended) {
   EXPECT_TRUE(extended_at(extended, p3, a));
   // The exact plan still alternates moves across and along.
   EXPECT_NO_THROW(approx::exact_plan(path, extended, "test"));
+}
+
+/// The extension beyond offset `extreme` at position `at` (0 if none).
+Rational extension_at(const approx::Route& route, const PathPosition& at, const Rational& extreme) {
+  Rational out = 0;
+  for (const auto& stop : route.stops) {
+    if (stop.at == at && stop.offset > extreme) out = std::max(out, Rational(stop.offset - extreme));
+  }
+  return out;
+}
+
+// A fan of radial traversals on one left arc (r600's radius and width,
+// tan(phi/2) = k/16 at traversal k, so about 0.12 rad apart, below the
+// outer chord bound 2 asin(f / 2 (R + w/2)) = 0.1251): up, inner transfer,
+// down, outer transfer, ... Each inner end needs no extension toward the
+// inner transfer (its swath holds the edge) and half the other gap's bulge,
+// a (1 - cos(dphi/2)) in closed form, since the traversal across it is
+// extended as well. The exact verifier certifies the fan gap-free so, and
+// finds gaps with those extensions cut by a tenth.
+TEST(RouteExtensions, InsideAFanEachInnerEndCoversHalfTheGapWithoutATransfer) {
+  const Rational w = 400, f = 100, a = (w - f) / 2, radius = 600;
+  const Path path({0, 0}, {1, 0}, {ArcPiece{radius, Turn::left, Rational(1, 4), std::nullopt}});
+  std::vector<PathPosition> at;
+  for (int k = 0; k <= 4; ++k) at.push_back(PathPosition{0, Rational(k, 16)});
+  approx::Route route;
+  for (int k = 0; k <= 4; ++k) {
+    const Rational from = k % 2 == 0 ? -a : a;
+    route.stops.push_back(approx::route_stop(path, at[k], from));
+    route.stops.push_back(approx::route_stop(path, at[k], -from));
+  }
+  const approx::Route extended = approx::with_inner_edge_extensions(path, w, f, route);
+  const double inner = (radius - w / 2).convert_to<double>();
+  const auto phi = [](int k) { return 2 * std::atan(k / 16.0); };
+  // Inner transfers span the gaps 0-1 and 2-3, so traversal k's gap without
+  // one is to k + 1 for odd k, to k - 1 for even k (the two ends, with a
+  // neighbour on one side only, keep the whole gap's bulge).
+  for (int k = 1; k <= 3; ++k) {
+    const int other = k % 2 == 1 ? k + 1 : k - 1;
+    const double closed_form = inner * (1 - std::cos(std::abs(phi(k) - phi(other)) / 2));
+    const double e = extension_at(extended, at[k], a).convert_to<double>();
+    EXPECT_GE(e, closed_form) << k;
+    EXPECT_LE(e, closed_form * 1.01) << k;
+    EXPECT_LT(e, 0.26 * inner * (1 - std::cos(phi(1))));  // about a quarter of the whole gap's
+  }
+  const Corridor corridor(path, w);
+  const auto gap_free = [&](const approx::Route& r) {
+    return verify_spatial(corridor, approx::exact_plan(path, r, "test"), f).gap_free;
+  };
+  EXPECT_EQ(gap_free(extended), Certainty::yes);
+  approx::Route short_of_it = extended;
+  for (auto& stop : short_of_it.stops) {
+    if (stop.offset > a) stop.offset = a + (stop.offset - a) * Rational(9, 10);
+  }
+  EXPECT_EQ(gap_free(short_of_it), Certainty::no);
+}
+
+// Next to a junction the whole gap's bulge stays: r600's start (a line of
+// 200 m, then the arc), with the last line traversal a centimetre short of
+// f/2 before the junction as snapped positions are, leaves the line's inner
+// edge there to the first arc traversal's end, tilted by its angle phi from
+// the junction: a (1 - cos phi) alone leaves a sliver there (3.1e-6 m^2)
+// that the exact verifier finds, and half of it did on r600 (4.6e-5 m^2).
+TEST(RouteExtensions, NextToAJunctionTheWholeBulgeStays) {
+  const Rational w = 400, f = 100, a = (w - f) / 2;
+  const Path path({0, 0}, {1, 0}, {LinePiece{200}, ArcPiece{600, Turn::left, Rational(1, 8), std::nullopt}});
+  const PathPosition line0{0, 50}, line1{0, Rational(14999, 100)};
+  const PathPosition arc1{1, Rational(1, 32)}, arc2{1, Rational(1, 16)}, arc3{1, Rational(1, 8)};
+  approx::Route route;
+  for (const auto& [at, offset] : std::vector<std::pair<PathPosition, Rational>>{
+           {line0, -a}, {line0, a}, {line1, a}, {line1, -a}, {arc1, -a}, {arc1, a}, {arc2, a}, {arc2, -a}, {arc3, -a}, {arc3, a}}) {
+    route.stops.push_back(approx::route_stop(path, at, offset));
+  }
+  const approx::Route extended = approx::with_inner_edge_extensions(path, w, f, route);
+  const Corridor corridor(path, w);
+  EXPECT_EQ(verify_spatial(corridor, approx::exact_plan(path, extended, "test"), f).gap_free, Certainty::yes);
 }
 
 // Alternating arcs of radius w/2 at the chord bound (worst_alternating_chord:
