@@ -51,21 +51,23 @@ std::vector<FloatLeg> float_move(const FloatPath& path, const RouteStop& from, c
 std::vector<FloatLeg> float_along(const FloatPath& path, double from, double to, double offset);
 
 /// The route with every traversal that ends (or starts) at the extreme
-/// offset +-(w-f)/2 on the inner side of an arc reaching further inward by
-/// e = a (1 - cos(dphi)), the largest over the arc parts of its two
-/// neighbouring intervals (a = R - w/2 > 0 the inner edge radius, dphi the
-/// angle of the arc part in the interval, both exact): out and back again.
-/// The neighbours are the nearest positions along the path where another
-/// across move ends at that offset or a move along it starts or ends (on a
-/// monotone route, the traversals before and after; a lane block flies
-/// back, so there the nearest may be flown long before or after).
-/// Between two traversals the inner edge bulges below a rectangle's inner
-/// side by a (1 - cos psi) at angle psi from it, and psi <= dphi for every
-/// inner-edge point either neighbour reaches tangentially (the inner
-/// spacing is below the outer chord, at most f); a line rectangle next to a
-/// junction misses the arc's inner edge by the same a (1 - cos psi). So the
-/// extended rectangles hold the whole inner edge, and the exact verifier
-/// need not find the slivers plain CLM leaves there.
+/// offset +-(w-f)/2 on the inner side of an arc reaching further inward,
+/// out and back again, by what the inner edge bulges toward its nearest
+/// neighbours along the path: the positions where another across move ends
+/// at that offset or a move along it starts or ends (on a monotone route,
+/// the traversals before and after; a lane block flies back, so there the
+/// nearest may be flown long before or after). Between two traversals the
+/// inner edge bulges below a rectangle's inner side by a (1 - cos psi) at
+/// angle psi from it (a = R - w/2 > 0 the inner edge radius), and psi <=
+/// dphi, the angle between them, for every inner-edge point either reaches
+/// tangentially (the inner spacing is below the outer chord, at most f).
+/// Toward each neighbour the end covers, when both neighbours are on its
+/// arc: nothing where a move along the edge spans the gap, a (1 - cos(dphi
+/// / 2)) where the neighbour is another across move's end (extended too),
+/// else a (1 - cos dphi); otherwise the whole a (1 - cos dphi) over the arc
+/// parts between, plus, next to a junction, what the line's edge left short
+/// of it adds. The largest of the two sides is flown, all exact, so that the
+/// exact verifier need not find the slivers plain CLM leaves there.
 Route with_inner_edge_extensions(const Path& path, const Rational& w, const Rational& f, const Route& route);
 
 /// How far beyond offset side * w/2 (side +1 left, -1 right) the corridor's
