@@ -192,10 +192,15 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
     }
     return found;
   };
-  std::vector<approx::SearchedRoute> routes = search_twice(options);
   std::size_t tight_arcs = 0;
   for (const auto& piece : coarse.path().pieces()) tight_arcs += piece.arc && piece.radius <= options.lane_block_max_radius;
   const bool tight = tight_arcs > 0, wide = tight && tight_arcs <= kWideBeamMaxTightArcs;
+  // Wider spacing where an outer transfer joins two traversals, in the
+  // least-speed searches without lane blocks (route_search.h,
+  // transfer_chords).
+  approx::RouteSearchOptions first = options;
+  first.transfer_chords = objective == approx::SearchObjective::least_speed && !tight;
+  std::vector<approx::SearchedRoute> routes = search_twice(first);
   // Where lane blocks are proposed the beam runs at more widths, its routes
   // ranked together by the model: it is not monotone in its width.
   for (const std::size_t width : kLaneBlockBeamWidths) {
@@ -212,6 +217,7 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
   if (tight) {
     approx::RouteSearchOptions plain = options;
     plain.lane_block_lengths.clear();
+    plain.transfer_chords = objective == approx::SearchObjective::least_speed;
     plain_routes = search_twice(plain);
   }
   out.summary.routes_kept = routes.size() + plain_routes.size();
@@ -225,6 +231,9 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
       std::string(objective == approx::SearchObjective::timely_area ? "f/2" : "f") +
       " apart, so partial traversals and narrower bands; transits and lanes along it" +
       std::string(options.lane_block_lengths.empty() ? "" : "; lane blocks, forward and back, on arcs of radius at most w") +
+      std::string(objective == approx::SearchObjective::least_speed
+                      ? "; on arcs, traversals joined by a transfer along an edge spaced by the chord inside the band it maps"
+                      : "") +
       "), beam search of width " +
       std::to_string(options.beam_width) + widths_text(wide) + " on a " + std::to_string(static_cast<int>(std::lround(f * kSearchSpacing))) +
       " m sample grid, ranked on a " + std::to_string(static_cast<int>(std::lround(f * kRankingSpacing))) + " m grid";

@@ -345,6 +345,34 @@ class Search {
     return out;
   }
 
+  /// The extreme offset index across from `at` (at an extreme).
+  std::size_t opposite(std::size_t at) const { return at == 0 ? offsets_.size() - 1 : 0; }
+
+  /// Where the node's last move was a full traversal to an extreme offset on
+  /// an arc, the next full traversal back may lie further than the chord
+  /// rule puts it: the move along that edge between the two maps the f-wide
+  /// band there itself (an outer transfer), so their strips need only meet
+  /// inside it. On r600 that is the chord at 700 m from the centre instead
+  /// of 800 m: 0.1430 rad instead of 0.1251 (0.1405 with the margin below).
+  /// Only on one arc (across a junction the two lines' separation is not
+  /// the end-to-end chord's), measured f/8 inside the band (a gap of 0.001
+  /// m^2 on the band's inner boundary appeared on spiral without it). -1
+  /// when none applies (options_.transfer_chords off).
+  double transfer_chord_position(const Node& node) const {
+    if (!options_.transfer_chords || node.stops.size() < 2) return -1;
+    const auto [s, at] = node.stops.back();
+    const auto [s_from, from] = node.stops[node.stops.size() - 2];
+    const bool extreme = at == 0 || at == offsets_.size() - 1;
+    if (!extreme || s_from != s || from != opposite(at)) return -1;
+    const FloatPath& path = model_.path();
+    const std::size_t piece = path.piece_at(s);
+    if (!path.pieces()[piece].arc) return -1;
+    const double f = model_.f(), inside = f * 7 / 8;
+    const double lo = model_.lo() + (at == 0 ? inside : 0), hi = model_.hi() - (at == 0 ? 0 : inside);
+    const double next = geometry_.band_chord_position(s, f * (1 - kChordMargin), lo, hi);
+    return path.piece_at(next) == piece && next < path.pieces()[piece].s0 + path.pieces()[piece].length ? next : -1;
+  }
+
   void expand(const std::vector<Node>& beam, std::size_t index, std::vector<Child>& children, double bound) {
     const Node& node = beam[index];
     const double s = node.stops.back().first;
@@ -357,6 +385,8 @@ class Search {
     }
     for (const double c : factors) positions.push_back(geometry_.chord_position(s, c * f * (1 - kChordMargin)));
     const double reach = positions.front();
+    const double transfer_chord = transfer_chord_position(node);
+    if (transfer_chord > s) positions.push_back(transfer_chord);
     for (const double j : junctions_) {
       if (j > s + tolerance::kSearchPositionMeters && j < reach - tolerance::kSearchPositionMeters) positions.push_back(j);
     }
@@ -378,8 +408,11 @@ class Search {
     for (const double next : positions) {
       if (next <= s + tolerance::kSearchPositionMeters) continue;
       if (!geometry_.offset_allowed(s, next, offsets_[at])) continue;
+      // Beyond the chord rule's reach only a full traversal back follows.
+      const bool full_only = next > reach + tolerance::kSearchPositionMeters && std::abs(next - transfer_chord) < tolerance::kSearchPositionMeters;
       for (std::size_t to = 0; to < offsets_.size(); ++to) {
         if (to == at) continue;
+        if (full_only && to != opposite(at)) continue;
         Child child = evaluate(node, index, next, to, false);
         if (options_.objective == SearchObjective::least_speed && child.score >= bound) continue;
         children.push_back(std::move(child));

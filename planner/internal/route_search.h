@@ -50,6 +50,14 @@ struct RouteSearchOptions {
   /// lanes: worst_alternating_chord's K = 2 team certified 14.08 m/s with
   /// them, 12.88 without.
   bool junction_skips = true;
+  /// After a full traversal to an extreme offset on an arc, also the next
+  /// full traversal back beyond the chord rule's reach: the move along that
+  /// edge between the two maps the f-wide band there itself, so their strips
+  /// need only meet inside it (r600: 0.1405 rad against 0.1251; see
+  /// transfer_chord_position in route_search.cpp). Off where lane blocks are
+  /// proposed (with them r200's best fell from 23.86 to 24.14 m/s: the beam
+  /// is not monotone in its options) and in a team's lanes (not measured).
+  bool transfer_chords = false;
   /// How many complete routes to return, best first.
   std::size_t keep = 8;
   /// A plan whose progress (length flown against area covered) prices the

@@ -142,6 +142,38 @@ TEST(CertifiedPlannersTest, LeastSpeedSkipsJunctionsWhereHalfWidthArcsAlternate)
   EXPECT_LE(positions(ours) + 3, positions(theirs)) << positions(ours) << " vs " << positions(theirs);
 }
 
+// On an arc of r600's radius and width, a move along the outer edge
+// between two traversals (an outer transfer) maps the f-wide band there
+// itself, so least-speed spaces those two by the chord at R + w/2 - f (0.1430
+// rad here) rather than at the outer edge R + w/2 (0.1251 rad, the spacing
+// of every other pair): the plan, certified complete at its claim here
+// again, has consecutive traversals on the arc wider apart than the outer
+// chord bound, and at least one in three of its gaps there is.
+TEST(CertifiedPlannersTest, LeastSpeedSpacesTraversalsBeyondTheOuterChordWhereAnOuterTransferJoinsThem) {
+  const Rational radius = 600;
+  const Scenario sc{"arc600", Path({0, 0}, {1, 0}, {LinePiece{100}, ArcPiece{radius, Turn::left, Rational(1, 2), std::nullopt}, LinePiece{100}}),
+                    400, 100, 5, 25};
+  const Plan ours = LeastSpeedPlanner().plan(sc);
+  ASSERT_TRUE(ours.claims.complete_at.has_value()) << ours.claims.fallback;
+  EXPECT_TRUE(certified_complete_at(sc, ours, *ours.claims.complete_at));
+  std::vector<double> angles;  // of the traversal positions on the arc
+  for (const auto& at : ours.traversals) {
+    if (at.piece != 1) continue;
+    const double phi = 2 * std::atan(at.at.convert_to<double>());
+    if (angles.empty() || std::abs(angles.back() - phi) > 1e-9) angles.push_back(phi);
+  }
+  ASSERT_GE(angles.size(), 4u);
+  const double outer_chord = 2 * std::asin(50.0 / 800.0), transfer_chord = 2 * std::asin(50.0 / 700.0);
+  std::size_t gaps = 0, wide = 0;
+  for (std::size_t i = 1; i < angles.size(); ++i) {
+    const double gap = angles[i] - angles[i - 1];
+    ++gaps;
+    if (gap > outer_chord * 1.01) ++wide;
+    EXPECT_LE(gap, transfer_chord * 1.001) << i;
+  }
+  EXPECT_GE(3 * wide, gaps) << wide << " of " << gaps;
+}
+
 TEST_F(CertifiedPlanners, LowerBoundHoldsBelowEveryCertifiedSpeed) {
   const Scenario sc = curve_scenario(20);
   const Corridor corridor(sc.path, sc.w);
