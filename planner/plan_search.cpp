@@ -173,12 +173,12 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
   // ends beside it over the whole bulge between them (on r1000 at 15 m/s,
   // 83-334 m out and back), flight it cannot spare. The finer model ranks
   // the two.
-  const auto add_candidates = [&](const approx::Route& route, const std::string& origin, bool lane_blocks) {
+  const auto add_candidates = [&](const approx::Route& route, const std::string& origin, CandidateFamily family) {
     out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, extended(route), name), v, origin));
-    out.candidates.back().lane_blocks = lane_blocks;
+    out.candidates.back().family = family;
     if (objective != approx::SearchObjective::timely_area) return;
     out.candidates.push_back(candidate_of(fine, approx::exact_plan(scenario.path, route, name), v, origin + ", no edge extensions"));
-    out.candidates.back().lane_blocks = lane_blocks;
+    out.candidates.back().family = family;
   };
   const Plan reference = ClmCertifiedPlanner().plan(scenario);
   options.reference = float_legs_of(reference);
@@ -210,6 +210,17 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
     auto more = search_twice(wider);
     routes.insert(routes.end(), more.begin(), more.end());
   }
+  // The lane-block beam with transfer chords too, its routes a family of
+  // their own (verified apart): on r400 it finds 24.33 m/s where the
+  // lane-block beam finds 24.50, but in the lane-block beam itself the
+  // chords cost r200 23.86 -> 24.01 (the beam is not monotone in its
+  // options).
+  std::vector<approx::SearchedRoute> chord_routes;
+  if (wide && objective == approx::SearchObjective::least_speed) {
+    approx::RouteSearchOptions chords = options;
+    chords.transfer_chords = true;
+    chord_routes = search_twice(chords);
+  }
   // The beam without lane blocks too, where they were proposed: lane blocks
   // crowd its beam, and on curves where they do not pay (r400) the search
   // without them finds the better plans.
@@ -220,7 +231,7 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
     plain.transfer_chords = objective == approx::SearchObjective::least_speed;
     plain_routes = search_twice(plain);
   }
-  out.summary.routes_kept = routes.size() + plain_routes.size();
+  out.summary.routes_kept = routes.size() + chord_routes.size() + plain_routes.size();
   const auto widths_text = [](bool wider) {
     std::string text;
     for (const std::size_t width : kLaneBlockBeamWidths) text += (text.empty() ? "" : ", ") + std::to_string(width);
@@ -237,22 +248,28 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
       "), beam search of width " +
       std::to_string(options.beam_width) + widths_text(wide) + " on a " + std::to_string(static_cast<int>(std::lround(f * kSearchSpacing))) +
       " m sample grid, ranked on a " + std::to_string(static_cast<int>(std::lround(f * kRankingSpacing))) + " m grid";
-  for (const auto& route : routes) add_candidates(route.route, tight ? "route search, lane blocks" : "route search", tight);
-  for (const auto& route : plain_routes) add_candidates(route.route, "route search", false);
+  for (const auto& route : routes) {
+    add_candidates(route.route, tight ? "route search, lane blocks" : "route search",
+                   tight ? CandidateFamily::lane_blocks : CandidateFamily::plain);
+  }
+  for (const auto& route : chord_routes) {
+    add_candidates(route.route, "route search, lane blocks, transfer chords", CandidateFamily::lane_blocks_chords);
+  }
+  for (const auto& route : plain_routes) add_candidates(route.route, "route search", CandidateFamily::plain);
   // Conformal combs, per-piece reaches by coordinate descent.
   for (const bool junctions : {false, true}) {
     auto combs = comb_descent(coarse, scenario, objective, v, junctions);
     // The last few improvements (the best is last).
     const std::size_t from = combs.size() > 3 ? combs.size() - 3 : 0;
     for (std::size_t k = from; k < combs.size(); ++k) {
-      add_candidates(combs[k], junctions ? "conformal comb, junction traversals" : "conformal comb", false);
+      add_candidates(combs[k], junctions ? "conformal comb, junction traversals" : "conformal comb", CandidateFamily::plain);
     }
   }
   // Conformal routes with the head start used, as seeds.
   for (const bool junctions : {false, true}) {
     add_candidates(approx::conformal_route(coarse, scenario, junctions),
                    junctions ? "conformal, junction traversals, head start used" : "conformal, chord rule only, head start used",
-                   false);
+                   CandidateFamily::plain);
   }
   // The clm-certified plan itself competes (the certifier falls back to it
   // anyway), so that a search that finds nothing better says so.
@@ -266,15 +283,16 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
     });
   }
   // Drop repeats (the second search often finds the first one's routes); a
-  // plan both searches found counts as one without lane blocks, so that the
-  // others are the candidates of the search without them, in its order.
+  // plan two families found counts as one of the first of them (plain, then
+  // lane blocks), so that each family's candidates are those of its own
+  // search, in its order.
   std::vector<PlanCandidate> unique;
   for (auto& c : out.candidates) {
     const auto seen = std::find_if(unique.begin(), unique.end(), [&](const PlanCandidate& u) { return u.plan == c.plan; });
     if (seen == unique.end()) {
       unique.push_back(std::move(c));
-    } else if (!c.lane_blocks) {
-      seen->lane_blocks = false;
+    } else if (c.family < seen->family) {
+      seen->family = c.family;
       seen->origin = c.origin;
     }
   }

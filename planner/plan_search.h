@@ -14,6 +14,14 @@
 
 namespace clm {
 
+/// Which search made a candidate (least-speed verifies each family apart).
+enum class CandidateFamily : std::size_t {
+  plain = 0,            ///< searches without lane blocks, combs, seeds
+  lane_blocks = 1,      ///< the search with lane blocks (tight curves)
+  lane_blocks_chords = 2,  ///< ... with transfer chords too (route_search.h)
+};
+constexpr std::size_t kCandidateFamilies = 3;
+
 /// A proposed plan and what the model expects of it.
 struct PlanCandidate {
   Plan plan;
@@ -29,9 +37,10 @@ struct PlanCandidate {
   /// How it was made ("route search", "clm-certified, first traversal half a
   /// footprint in", ...).
   std::string origin;
-  /// Made by the search with lane blocks (least-speed on tight curves); the
-  /// certifier verifies the first few of these and of the others apart.
-  bool lane_blocks = false;
+  /// The search family that made it; the certifier verifies the first few
+  /// of each family apart, so that one family never costs a plan another
+  /// one finds.
+  CandidateFamily family = CandidateFamily::plain;
 };
 
 /// What a search looked at, for the plan file.

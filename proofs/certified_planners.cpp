@@ -159,22 +159,22 @@ Plan LeastSpeedPlanner::plan(const Scenario& scenario) const {
   SpeedVerdict best_verdict;
   std::size_t verified = 0;
   std::string rejected;
-  // The candidates with lane blocks and the others are verified apart (the
-  // first few of each, each kind skipping what its own best already beats),
-  // so that lane blocks never cost a plan the search without them finds.
-  std::array<std::size_t, 2> verified_of{0, 0};
-  std::array<std::optional<Rational>, 2> best_of;
+  // Each search family's candidates are verified apart (the first few of
+  // each, each family skipping what its own best already beats), so that
+  // lane blocks never cost a plan the search without them finds.
+  std::array<std::size_t, kCandidateFamilies> verified_of{};
+  std::array<std::optional<Rational>, kCandidateFamilies> best_of;
   // The beam keeps near-twins (the same plan but for a stop a centimetre
   // off): a candidate the model prices exactly like one already verified
   // almost always certifies alike, so its slot goes to the next different one.
-  std::array<std::vector<double>, 2> estimates_of;
+  std::array<std::vector<double>, kCandidateFamilies> estimates_of;
   const auto twin = [&](std::size_t kind, double estimate) {
     return std::any_of(estimates_of[kind].begin(), estimates_of[kind].end(),
                        [&](double e) { return std::abs(e - estimate) <= 1e-9 * estimate; });
   };
   for (const auto& c : search.candidates) {
     if (c.origin == "clm-certified") continue;
-    const std::size_t kind = c.lane_blocks ? 1 : 0;
+    const auto kind = static_cast<std::size_t>(c.family);
     // The model never claims more than it sees; a candidate it already puts
     // above clm-certified's certified speed cannot win.
     if (base_verdict.complete_at && c.estimated_speed >= base_verdict.complete_at->convert_to<double>()) continue;

@@ -19,6 +19,7 @@ set(clm_slow_tests
     "PlanSwaths.TemporalVerifierGivesTheSameResultWithTheSpatialSwathsOrItsOwn" 36
     "CertifiedPlanners.AFalseClaimIsFoundOut" 31
     "CertifiedPlannersTest.MaxCoverageComesNearTheSweepCeilingOnAWideArc" 30
+    "CertifiedPlannersTest.LeastSpeedVerifiesTheLaneBlockBeamWithTransferChordsApart" 30
     "CertifiedPlannersTest.MaxCoverageNearCompleteIsCompleteWhereLeastSpeedIs" 29
     "TeamSearchPlannersTest.MaxCoverageTeamIsCertifiedAtItsClaimAndCoversNoLessThanBalancedLanes" 29
     "DataScenarios/GoldenReport.FiguresAgreeWithAnIndependentModel/random  # GetParam() = \"random\"" 29

@@ -5,6 +5,7 @@
 // clm-certified's plan and says so.
 
 #include "planner/clm_certified_planner.h"
+#include "planner/plan_search.h"
 #include "proofs/certified_planners.h"
 #include "proofs/min_speed.h"
 #include "proofs/speed_lower_bound.h"
@@ -172,6 +173,44 @@ TEST(CertifiedPlannersTest, LeastSpeedSpacesTraversalsBeyondTheOuterChordWhereAn
     EXPECT_LE(gap, transfer_chord * 1.001) << i;
   }
   EXPECT_GE(3 * wide, gaps) << wide << " of " << gaps;
+}
+
+// On a tight curve (radius at most w, where lane blocks are proposed) the
+// lane-block beam runs again with transfer chords, its routes a family of
+// their own that the certifier verifies apart (r400: 24.33 m/s against the
+// lane-block family's 24.50; in that family itself the chords cost r200
+// 0.15 m/s). On a 53 deg arc of radius 400 that family is there, holds
+// no plan another family has, and spaces some pair of traversals beyond
+// the outer chord bound 2 asin(f / 2 (R + w/2)) but within the transfer
+// chord bound 2 asin(f / 2 (R + w/2 - 7f/8)). (The fixture's tests above
+// certify what least-speed returns on a tight curve, this family included.)
+TEST(CertifiedPlannersTest, LeastSpeedVerifiesTheLaneBlockBeamWithTransferChordsApart) {
+  const Scenario sc{"arc400", Path({0, 0}, {1, 0}, {LinePiece{100}, ArcPiece{400, Turn::left, Rational(1, 2), std::nullopt}, LinePiece{100}}),
+                    400, 100, 5, 25};
+  const PlanSearchResult search = least_speed_candidates(sc);
+  const double outer_chord = 2 * std::asin(50.0 / 600.0), transfer_chord = 2 * std::asin(50.0 / 512.5);
+  std::size_t chords = 0, spaced = 0;
+  for (const auto& c : search.candidates) {
+    if (c.family != CandidateFamily::lane_blocks_chords) continue;
+    ++chords;
+    for (const auto& other : search.candidates) {
+      if (&other != &c) {
+        EXPECT_FALSE(other.plan == c.plan) << c.origin << " and " << other.origin;
+      }
+    }
+    std::vector<double> angles;  // of the traversal positions on the arc
+    for (const auto& at : c.plan.traversals) {
+      if (at.piece != 1) continue;
+      const double phi = 2 * std::atan(at.at.convert_to<double>());
+      if (angles.empty() || std::abs(angles.back() - phi) > 1e-9) angles.push_back(phi);
+    }
+    for (std::size_t i = 1; i < angles.size(); ++i) {
+      const double gap = angles[i] - angles[i - 1];
+      spaced += gap > outer_chord * 1.01 && gap <= transfer_chord * 1.001;
+    }
+  }
+  EXPECT_GT(chords, 0u);
+  EXPECT_GT(spaced, 0u);
 }
 
 TEST_F(CertifiedPlanners, LowerBoundHoldsBelowEveryCertifiedSpeed) {
