@@ -4,6 +4,7 @@
 #include "planner/clm_certified_planner.h"
 #include "planner/internal/cover_model.h"
 #include "planner/internal/route_search.h"
+#include "planner/internal/route_searches_in_workers.h"
 
 #include <algorithm>
 #include <array>
@@ -142,7 +143,8 @@ std::vector<approx::Route> comb_descent(const approx::CoverModel& model, const S
 }
 
 /// Searches, re-ranks on the finer model and turns routes into exact plans.
-PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective objective, const std::string& name) {
+PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective objective, const std::string& name,
+                            std::size_t workers) {
   PlanSearchResult out;
   const double f = scenario.f.convert_to<double>();
   const double v = scenario.v_uav.convert_to<double>();
@@ -195,42 +197,53 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
   std::size_t tight_arcs = 0;
   for (const auto& piece : coarse.path().pieces()) tight_arcs += piece.arc && piece.radius <= options.lane_block_max_radius;
   const bool tight = tight_arcs > 0, wide = tight && tight_arcs <= kWideBeamMaxTightArcs;
+  // The beams, each searched twice (search_twice), run at once in up to
+  // `workers` processes; their routes are the same as one after another.
+  std::vector<approx::RouteSearchTask> tasks;
+  const auto add_task = [&](approx::RouteSearchOptions o) {
+    tasks.push_back([o, &search_twice] { return search_twice(o); });
+    return tasks.size() - 1;
+  };
   // Wider spacing where an outer transfer joins two traversals, in the
   // least-speed searches without lane blocks (route_search.h,
   // transfer_chords).
   approx::RouteSearchOptions first = options;
   first.transfer_chords = objective == approx::SearchObjective::least_speed && !tight;
-  std::vector<approx::SearchedRoute> routes = search_twice(first);
+  std::vector<std::size_t> lane_block_tasks = {add_task(first)};
   // Where lane blocks are proposed the beam runs at more widths, its routes
   // ranked together by the model: it is not monotone in its width.
   for (const std::size_t width : kLaneBlockBeamWidths) {
     if (!wide || width == options.beam_width) continue;
     approx::RouteSearchOptions wider = options;
     wider.beam_width = width;
-    auto more = search_twice(wider);
-    routes.insert(routes.end(), more.begin(), more.end());
+    lane_block_tasks.push_back(add_task(wider));
   }
   // The lane-block beam with transfer chords too, its routes a family of
   // their own (verified apart): on r400 it finds 24.33 m/s where the
   // lane-block beam finds 24.50, but in the lane-block beam itself the
   // chords cost r200 23.86 -> 24.01 (the beam is not monotone in its
   // options).
-  std::vector<approx::SearchedRoute> chord_routes;
+  std::optional<std::size_t> chord_task;
   if (wide && objective == approx::SearchObjective::least_speed) {
     approx::RouteSearchOptions chords = options;
     chords.transfer_chords = true;
-    chord_routes = search_twice(chords);
+    chord_task = add_task(chords);
   }
   // The beam without lane blocks too, where they were proposed: lane blocks
   // crowd its beam, and on curves where they do not pay (r400) the search
   // without them finds the better plans.
-  std::vector<approx::SearchedRoute> plain_routes;
+  std::optional<std::size_t> plain_task;
   if (tight) {
     approx::RouteSearchOptions plain = options;
     plain.lane_block_lengths.clear();
     plain.transfer_chords = objective == approx::SearchObjective::least_speed;
-    plain_routes = search_twice(plain);
+    plain_task = add_task(plain);
   }
+  const auto found = approx::run_route_searches(tasks, workers);
+  std::vector<approx::SearchedRoute> routes, chord_routes, plain_routes;
+  for (const std::size_t k : lane_block_tasks) routes.insert(routes.end(), found[k].begin(), found[k].end());
+  if (chord_task) chord_routes = found[*chord_task];
+  if (plain_task) plain_routes = found[*plain_task];
   out.summary.routes_kept = routes.size() + chord_routes.size() + plain_routes.size();
   const auto widths_text = [](bool wider) {
     std::string text;
@@ -378,14 +391,14 @@ Plan extend_traversals_toward(const Plan& plan, const Rational& f, const std::ve
   return out;
 }
 
-PlanSearchResult least_speed_candidates(const Scenario& scenario) {
+PlanSearchResult least_speed_candidates(const Scenario& scenario, std::size_t workers) {
   if (scenario.horizon) return {};
-  return run_search(scenario, approx::SearchObjective::least_speed, "least-speed");
+  return run_search(scenario, approx::SearchObjective::least_speed, "least-speed", workers);
 }
 
-PlanSearchResult max_coverage_candidates(const Scenario& scenario) {
+PlanSearchResult max_coverage_candidates(const Scenario& scenario, std::size_t workers) {
   if (scenario.horizon) return {};
-  return run_search(scenario, approx::SearchObjective::timely_area, "max-coverage");
+  return run_search(scenario, approx::SearchObjective::timely_area, "max-coverage", workers);
 }
 
 }  // namespace clm

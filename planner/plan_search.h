@@ -56,12 +56,13 @@ struct PlanSearchResult {
 
 /// Candidates for the least complete speed, best estimate first (horizon
 /// "full" only: with a finite horizon the model does not apply and the
-/// result is empty).
-PlanSearchResult least_speed_candidates(const Scenario& scenario);
+/// result is empty). With workers > 1 the independent beams run in up to
+/// that many forked processes at once; the candidates are the same.
+PlanSearchResult least_speed_candidates(const Scenario& scenario, std::size_t workers = 1);
 
 /// Candidates for the most area mapped in time at scenario.v_uav, best
 /// estimate first.
-PlanSearchResult max_coverage_candidates(const Scenario& scenario);
+PlanSearchResult max_coverage_candidates(const Scenario& scenario, std::size_t workers = 1);
 
 /// A repair for thin gaps the exact verifier finds where a traversal's end
 /// stops short of a corridor edge that bends away from it (rectangles of

@@ -149,7 +149,7 @@ const PlanCandidate* find_origin(const PlanSearchResult& search, const std::stri
 
 Plan LeastSpeedPlanner::plan(const Scenario& scenario) const {
   const Corridor corridor(scenario.path, scenario.w);
-  const PlanSearchResult search = least_speed_candidates(scenario);
+  const PlanSearchResult search = least_speed_candidates(scenario, options_.workers);
   Plan base = ClmCertifiedPlanner().plan(scenario);
   const PlanCandidate* base_candidate = find_origin(search, "clm-certified");
   const SpeedVerdict base_verdict =
@@ -228,7 +228,7 @@ Plan LeastSpeedPlanner::plan(const Scenario& scenario) const {
 
 Plan MaxCoveragePlanner::plan(const Scenario& scenario) const {
   const Corridor corridor(scenario.path, scenario.w);
-  const PlanSearchResult search = max_coverage_candidates(scenario);
+  const PlanSearchResult search = max_coverage_candidates(scenario, options_.workers);
   Plan base = ClmCertifiedPlanner().plan(scenario);
   const CoverageVerdict base_verdict = certify_coverage(scenario, corridor, base, options_, GapRepair::off);
 
