@@ -205,10 +205,11 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
     return tasks.size() - 1;
   };
   // Wider spacing where an outer transfer joins two traversals, in the
-  // least-speed searches without lane blocks (route_search.h,
-  // transfer_chords).
+  // searches without lane blocks (route_search.h, transfer_chords); for
+  // max-coverage only on paths without tight arcs (r600 at 20 m/s: 88.12 ->
+  // 89.13 %; its search without lane blocks on tight paths not measured).
   approx::RouteSearchOptions first = options;
-  first.transfer_chords = objective == approx::SearchObjective::least_speed && !tight;
+  first.transfer_chords = !tight;
   std::vector<std::size_t> lane_block_tasks = {add_task(first)};
   // Where lane blocks are proposed the beam runs at more widths, its routes
   // ranked together by the model: it is not monotone in its width.
@@ -255,7 +256,7 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
       std::string(objective == approx::SearchObjective::timely_area ? "f/2" : "f") +
       " apart, so partial traversals and narrower bands; transits and lanes along it" +
       std::string(options.lane_block_lengths.empty() ? "" : "; lane blocks, forward and back, on arcs of radius at most w") +
-      std::string(objective == approx::SearchObjective::least_speed
+      std::string(objective == approx::SearchObjective::least_speed || !tight
                       ? "; on arcs, traversals joined by a transfer along an edge spaced by the chord inside the band it maps"
                       : "") +
       "), beam search of width " +

@@ -20,6 +20,7 @@ set(clm_slow_tests
     "CertifiedPlanners.AFalseClaimIsFoundOut" 31
     "CertifiedPlannersTest.MaxCoverageComesNearTheSweepCeilingOnAWideArc" 30
     "CertifiedPlannersTest.LeastSpeedVerifiesTheLaneBlockBeamWithTransferChordsApart" 30
+    "CertifiedPlannersTest.MaxCoverageSpacesTraversalsBeyondTheOuterChordWhereAnOuterTransferJoinsThem" 15
     "CertifiedPlannersTest.MaxCoverageNearCompleteIsCompleteWhereLeastSpeedIs" 29
     "TeamSearchPlannersTest.MaxCoverageTeamIsCertifiedAtItsClaimAndCoversNoLessThanBalancedLanes" 29
     "DataScenarios/GoldenReport.FiguresAgreeWithAnIndependentModel/random  # GetParam() = \"random\"" 29

@@ -54,9 +54,11 @@ struct RouteSearchOptions {
   /// full traversal back beyond the chord rule's reach: the move along that
   /// edge between the two maps the f-wide band there itself, so their strips
   /// need only meet inside it (r600: 0.1405 rad against 0.1251; see
-  /// transfer_chord_position in route_search.cpp). Off where lane blocks are
-  /// proposed (with them r200's best fell from 23.86 to 24.14 m/s: the beam
-  /// is not monotone in its options) and in a team's lanes (not measured).
+  /// transfer_chord_position in route_search.cpp). With lane blocks only in
+  /// a beam whose routes are a family of their own (plan_search.cpp: in the
+  /// lane-block beam itself r200's best fell from 23.86 to 24.01 m/s, the
+  /// beam is not monotone in its options); off in a team's lanes (not
+  /// measured).
   bool transfer_chords = false;
   /// How many complete routes to return, best first.
   std::size_t keep = 8;

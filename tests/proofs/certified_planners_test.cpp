@@ -175,6 +175,36 @@ TEST(CertifiedPlannersTest, LeastSpeedSpacesTraversalsBeyondTheOuterChordWhereAn
   EXPECT_GE(3 * wide, gaps) << wide << " of " << gaps;
 }
 
+// max-coverage's search spaces traversals joined by an outer transfer the
+// same way (r600 at 20 m/s: 88.12 -> 89.13 %): on the same arc of radius
+// 600 at 20 m/s, where it maps part of the corridor in time, its plan,
+// certified at its claim again, has arc gaps beyond the outer chord bound
+// and none beyond the transfer chord bound.
+TEST(CertifiedPlannersTest, MaxCoverageSpacesTraversalsBeyondTheOuterChordWhereAnOuterTransferJoinsThem) {
+  const Scenario sc{"arc600", Path({0, 0}, {1, 0}, {LinePiece{100}, ArcPiece{600, Turn::left, Rational(1, 2), std::nullopt}, LinePiece{100}}),
+                    400, 100, 5, 20};
+  const Plan ours = MaxCoveragePlanner().plan(sc);
+  ASSERT_TRUE(ours.claims.coverage_percent.has_value()) << ours.claims.fallback;
+  const Interval again = certified_coverage(sc, ours);
+  EXPECT_FALSE(again.hi_rational() < ours.claims.coverage_percent->first || ours.claims.coverage_percent->second < again.lo_rational())
+      << "recomputed " << again.text();
+  EXPECT_LT(again.hi_rational(), 100);  // the coverage search's plan, not least-speed's
+  std::vector<double> angles;  // of the traversal positions on the arc
+  for (const auto& at : ours.traversals) {
+    if (at.piece != 1) continue;
+    const double phi = 2 * std::atan(at.at.convert_to<double>());
+    if (angles.empty() || std::abs(angles.back() - phi) > 1e-9) angles.push_back(phi);
+  }
+  ASSERT_GE(angles.size(), 4u);
+  const double outer_chord = 2 * std::asin(50.0 / 800.0), transfer_chord = 2 * std::asin(50.0 / 712.5);
+  std::size_t wide = 0;
+  for (std::size_t i = 1; i < angles.size(); ++i) {
+    const double gap = angles[i] - angles[i - 1];
+    if (gap > outer_chord * 1.01 && gap <= transfer_chord * 1.001) ++wide;
+  }
+  EXPECT_GT(wide, 0u);
+}
+
 // On a tight curve (radius at most w, where lane blocks are proposed) the
 // lane-block beam runs again with transfer chords, its routes a family of
 // their own that the certifier verifies apart (r400: 24.33 m/s against the
