@@ -66,6 +66,18 @@ Rational certified_least_speed(const Scenario& scenario, const TeamPlan& plan) {
   return r.bracket ? r.bracket->hi : Rational(0);
 }
 
+/// The angles turned, on the path's second piece (an arc), at the plan's
+/// traversal positions there, in order, repeats dropped.
+std::vector<double> arc_traversal_angles(const Plan& plan) {
+  std::vector<double> angles;
+  for (const auto& at : plan.traversals) {
+    if (at.piece != 1) continue;
+    const double phi = 2 * std::atan(at.at.convert_to<double>());
+    if (angles.empty() || std::abs(angles.back() - phi) > 1e-9) angles.push_back(phi);
+  }
+  return angles;
+}
+
 class CertifiedPlanners : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -157,12 +169,7 @@ TEST(CertifiedPlannersTest, LeastSpeedSpacesTraversalsBeyondTheOuterChordWhereAn
   const Plan ours = LeastSpeedPlanner().plan(sc);
   ASSERT_TRUE(ours.claims.complete_at.has_value()) << ours.claims.fallback;
   EXPECT_TRUE(certified_complete_at(sc, ours, *ours.claims.complete_at));
-  std::vector<double> angles;  // of the traversal positions on the arc
-  for (const auto& at : ours.traversals) {
-    if (at.piece != 1) continue;
-    const double phi = 2 * std::atan(at.at.convert_to<double>());
-    if (angles.empty() || std::abs(angles.back() - phi) > 1e-9) angles.push_back(phi);
-  }
+  const std::vector<double> angles = arc_traversal_angles(ours);
   ASSERT_GE(angles.size(), 4u);
   const double outer_chord = 2 * std::asin(50.0 / 800.0), transfer_chord = 2 * std::asin(50.0 / 700.0);
   std::size_t gaps = 0, wide = 0;
@@ -189,12 +196,7 @@ TEST(CertifiedPlannersTest, MaxCoverageSpacesTraversalsBeyondTheOuterChordWhereA
   EXPECT_FALSE(again.hi_rational() < ours.claims.coverage_percent->first || ours.claims.coverage_percent->second < again.lo_rational())
       << "recomputed " << again.text();
   EXPECT_LT(again.hi_rational(), 100);  // the coverage search's plan, not least-speed's
-  std::vector<double> angles;  // of the traversal positions on the arc
-  for (const auto& at : ours.traversals) {
-    if (at.piece != 1) continue;
-    const double phi = 2 * std::atan(at.at.convert_to<double>());
-    if (angles.empty() || std::abs(angles.back() - phi) > 1e-9) angles.push_back(phi);
-  }
+  const std::vector<double> angles = arc_traversal_angles(ours);
   ASSERT_GE(angles.size(), 4u);
   const double outer_chord = 2 * std::asin(50.0 / 800.0), transfer_chord = 2 * std::asin(50.0 / 712.5);
   std::size_t wide = 0;
@@ -228,12 +230,7 @@ TEST(CertifiedPlannersTest, LeastSpeedVerifiesTheLaneBlockBeamWithTransferChords
         EXPECT_FALSE(other.plan == c.plan) << c.origin << " and " << other.origin;
       }
     }
-    std::vector<double> angles;  // of the traversal positions on the arc
-    for (const auto& at : c.plan.traversals) {
-      if (at.piece != 1) continue;
-      const double phi = 2 * std::atan(at.at.convert_to<double>());
-      if (angles.empty() || std::abs(angles.back() - phi) > 1e-9) angles.push_back(phi);
-    }
+    const std::vector<double> angles = arc_traversal_angles(c.plan);
     for (std::size_t i = 1; i < angles.size(); ++i) {
       const double gap = angles[i] - angles[i - 1];
       spaced += gap > outer_chord * 1.01 && gap <= transfer_chord * 1.001;
