@@ -144,7 +144,7 @@ endfunction()
 
 # --- parallel: forked worker processes that answer lines of text; knows no
 # geometry, so anything may link it (the verifier, the sweep command) ------
-add_library(clm_parallel parallel/worker_process.cpp)
+add_library(clm_parallel parallel/worker_process.cpp parallel/exact_double_text.cpp)
 target_include_directories(clm_parallel PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/clm>)
 target_link_libraries(clm_parallel PRIVATE $<BUILD_INTERFACE:clm_warnings>)
 

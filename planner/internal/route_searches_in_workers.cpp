@@ -1,8 +1,8 @@
 #include "planner/internal/route_searches_in_workers.h"
 
+#include "parallel/exact_double_text.h"
 #include "parallel/worker_process.h"
 
-#include <cstdlib>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -11,25 +11,14 @@ namespace clm::approx {
 
 namespace {
 
-std::string double_text(double x) {
-  std::ostringstream out;
-  out.precision(17);
-  out << x;
-  return out.str();
-}
-
 std::string rational_text(const Rational& q) {
   return boost::multiprecision::numerator(q).str() + "/" + boost::multiprecision::denominator(q).str();
 }
 
-/// strtod reads what double_text writes, "inf" included (a stream does not).
 std::optional<double> read_double(std::istream& in) {
   std::string token;
   if (!(in >> token)) return std::nullopt;
-  char* end = nullptr;
-  const double x = std::strtod(token.c_str(), &end);
-  if (end != token.c_str() + token.size()) return std::nullopt;
-  return x;
+  return double_from_text(token);
 }
 
 std::optional<Rational> read_rational(std::istream& in) {
@@ -47,10 +36,10 @@ std::optional<Rational> read_rational(std::istream& in) {
 std::string routes_text(const std::vector<SearchedRoute>& routes) {
   std::string out = std::to_string(routes.size());
   for (const auto& r : routes) {
-    out += ' ' + double_text(r.least_speed) + ' ' + double_text(r.timely_area) + ' ' + double_text(r.length) + ' ' +
+    out += ' ' + exact_double_text(r.least_speed) + ' ' + exact_double_text(r.timely_area) + ' ' + exact_double_text(r.length) + ' ' +
            std::to_string(r.route.stops.size());
     for (const auto& stop : r.route.stops) {
-      out += ' ' + std::to_string(stop.at.piece) + ' ' + rational_text(stop.at.at) + ' ' + double_text(stop.s) + ' ' +
+      out += ' ' + std::to_string(stop.at.piece) + ' ' + rational_text(stop.at.at) + ' ' + exact_double_text(stop.s) + ' ' +
              rational_text(stop.offset);
     }
   }

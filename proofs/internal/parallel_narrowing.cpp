@@ -1,5 +1,6 @@
 #include "proofs/internal/parallel_narrowing.h"
 
+#include "parallel/exact_double_text.h"
 #include "parallel/worker_process.h"
 
 #include <algorithm>
@@ -35,15 +36,6 @@ std::optional<Refinement> refinement_from_text(const std::string& text, const Ex
   r.late_hi = Interval(Rational(c), Rational(d));
   if (in >> x >> y) keep_earliest(r.first_late, {Rational(x), Rational(y)}, expiry_of);
   return r;
-}
-
-/// A double as text that reads back as the same double (std::to_string
-/// keeps six decimals, and thresholds go far below 1e-6).
-std::string exact_double_text(double x) {
-  std::ostringstream out;
-  out.precision(17);
-  out << x;
-  return out.str();
 }
 
 /// A worker's side of the narrowing: its cells and its share of the budget.
