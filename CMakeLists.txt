@@ -165,6 +165,7 @@ add_library(clm_planner
   planner/internal/cover_model.cpp
   planner/internal/route.cpp
   planner/internal/route_search.cpp
+  planner/internal/route_polish.cpp
   planner/internal/route_searches_in_workers.cpp
 )
 target_include_directories(clm_planner PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
@@ -341,6 +342,7 @@ if(CLM_BUILD_TESTS)
     tests/proofs/mapped_at_time_test.cpp
     tests/proofs/plan_swaths_test.cpp
     tests/parallel/worker_process_test.cpp
+    tests/planner/route_polish_test.cpp
     tests/planner/route_searches_in_workers_test.cpp
     tests/app/io/json_document_test.cpp
     tests/app/io/scenario_reader_test.cpp

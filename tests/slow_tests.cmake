@@ -27,7 +27,8 @@ set(clm_slow_tests
     "CertifiedPlanners.LeastSpeedPlanIsCertifiedCompleteAtItsClaim" 28
     "DataScenarios/GoldenReport.VerifyPrintsTheCheckedReport/worst_single_arc_chord  # GetParam() = \"worst_single_arc_chord\"" 23
     "FailureTimeline.ChordWorstCaseMatchesTheModelAtEventTimes" 25
-    "Theorem3.ClmCertifiedOnEveryScenario" 21)
+    "Theorem3.ClmCertifiedOnEveryScenario" 21
+    "RoutePolish.NeedsLessSpeedByTheModelAndLeavesNoGap" 15)
 list(LENGTH clm_slow_tests count)
 math(EXPR last "${count} - 1")
 foreach(i RANGE 0 ${last} 2)

@@ -138,6 +138,36 @@ std::vector<std::pair<std::size_t, float>> CoverModel::newly_covered(const Cover
   return out;
 }
 
+bool CoverModel::covers_stations(const std::vector<FloatLeg>& legs, std::size_t first, std::size_t last) const {
+  last = std::min(last, samples_.size() / per_station_);
+  if (first >= last) return true;
+  const std::size_t begin = first * per_station_, end = last * per_station_;
+  std::array<double, 4> window{samples_[begin].point.x, samples_[begin].point.y, samples_[begin].point.x, samples_[begin].point.y};
+  for (std::size_t k = begin; k < end; ++k) {
+    const XY& p = samples_[k].point;
+    window = {std::min(window[0], p.x), std::min(window[1], p.y), std::max(window[2], p.x), std::max(window[3], p.y)};
+  }
+  std::size_t covered = 0;
+  for (const auto& leg : legs) {
+    if (leg.length <= 0) continue;
+    const auto swath = swath_bounds(leg, f_, 0);
+    const std::array<double, 4> box{std::max(swath[0], window[0]), std::max(swath[1], window[1]), std::min(swath[2], window[2]),
+                                    std::min(swath[3], window[3])};
+    if (box[0] > box[2] || box[1] > box[3]) continue;
+    for (const std::size_t cell : cells_near(box)) {
+      for (const std::size_t k : buckets_[cell]) {
+        if (k < begin || k >= end || scratch_[k]) continue;
+        const XY& p = samples_[k].point;
+        if (p.x < box[0] || p.x > box[2] || p.y < box[1] || p.y > box[3]) continue;
+        if (first_cover_distance(leg, f_, p)) scratch_[k] = 1, ++covered;
+      }
+    }
+  }
+  const bool all = covered == end - begin;
+  std::fill(scratch_.begin() + static_cast<std::ptrdiff_t>(begin), scratch_.begin() + static_cast<std::ptrdiff_t>(end), 0);
+  return all;
+}
+
 void CoverModel::append(CoverState& state, const std::vector<FloatLeg>& legs) const {
   for (const auto& leg : legs) append(state, leg);
 }

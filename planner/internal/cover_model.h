@@ -65,6 +65,9 @@ class CoverModel {
   /// The samples that `legs`, flown after the prefix in `state`, cover first,
   /// with their first-cover distances (state unchanged).
   std::vector<std::pair<std::size_t, float>> newly_covered(const CoverState& state, const std::vector<FloatLeg>& legs) const;
+  /// Whether `legs` cover every sample of the stations [first, last) (a gap
+  /// check over a stretch of the path: only those samples are tested).
+  bool covers_stations(const std::vector<FloatLeg>& legs, std::size_t first, std::size_t last) const;
   /// Sample indices in increasing order of expiry.
   const std::vector<std::size_t>& by_expiry() const { return by_expiry_; }
   /// The state of a whole exact plan (hovers ignored: full horizon).

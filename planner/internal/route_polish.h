@@ -1,0 +1,46 @@
+#pragma once
+/// \file Search guidance only: a route found by the beam (route_search.h),
+/// its traversal positions moved a little at a time while the cover model
+/// prices it lower. The beam places each traversal by a few chord factors
+/// from the last one; between them lie routes that need less speed (on
+/// r200 the model's 23.89 m/s became 23.41, certified 23.86 -> 23.53). What
+/// comes out is a candidate like any other: the certified planners verify
+/// it exactly. Each move is priced from the model's state before the first
+/// leg it changes, and a move after the binding sample was first covered
+/// (the one with the largest D / e) is not flown at all: it cannot lower
+/// that sample's D / e.
+
+#include "planner/internal/cover_model.h"
+#include "planner/internal/route.h"
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace clm::approx {
+
+struct PolishOptions {
+  /// Moves tried per column, as fractions of f, largest first (each both
+  /// ways).
+  std::vector<double> steps = {1.0 / 25, 1.0 / 50, 1.0 / 100};
+  /// Passes over all columns (a pass that improves nothing ends it).
+  int passes = 3;
+};
+
+/// A column is the set of stops that share one arc length (the ends of a
+/// traversal, a step between lanes, the turn of a lane). Coordinate
+/// descent: each column in turn moves by the first step (either way) that
+/// lowers `model`'s least speed of finish(route), stays between its
+/// neighbouring columns and passes the gap check: finish(route) leaves no
+/// sample of `checker` uncovered within f of the column's old and new
+/// positions.
+/// The scoring grid (f/25) misses slivers a moved traversal opens: on r200
+/// a strip 1 m wide along the start line and 0.5 m slivers on the outer
+/// edge, which the exact verifier then rejected; a checker on a grid of
+/// f/200 sees them (null: no check; tests, to see what it guards against).
+/// Nothing when no move helps.
+std::optional<Route> polish_route(const CoverModel& model, const CoverModel* checker, const Scenario& scenario,
+                                  const Route& route, const std::function<Route(const Route&)>& finish,
+                                  const PolishOptions& options = {});
+
+}  // namespace clm::approx

@@ -1,0 +1,79 @@
+// Polishing a searched route (planner/internal/route_polish.h): the
+// polished route needs less speed by the model, and its exact plan is
+// gap-free by the exact spatial verifier (not by the polish's own gap
+// check); without that check the same polish opens a gap.
+
+#include "planner/internal/route_polish.h"
+
+#include "geometry/corridor.h"
+#include "planner/internal/route_search.h"
+#include "proofs/spatial_verifier.h"
+
+#include <gtest/gtest.h>
+
+namespace clm::approx {
+namespace {
+
+struct Polished {
+  double before = 0, after = 0;
+  Certainty gap_free = Certainty::undecided;
+};
+
+/// The beam's best route over `sc`, polished (with the gap check on a grid
+/// of f/200, or none); nothing when the polish finds no better route.
+std::optional<Polished> polish_best(const Scenario& sc, bool gap_check) {
+  const CoverModel model(sc, sc.f.convert_to<double>() / 25), checker(sc, sc.f.convert_to<double>() / 200);
+  RouteSearchOptions o;
+  o.beam_width = 16;
+  o.offsets = default_offsets(sc, false);
+  const auto found = search_routes(model, sc, o);
+  if (found.empty()) return std::nullopt;
+  const auto finish = [&](const Route& r) { return with_edge_extensions(sc.path, model.path(), sc.w, sc.f, r); };
+  const auto polished = polish_route(model, gap_check ? &checker : nullptr, sc, found.front().route, finish);
+  if (!polished) return std::nullopt;
+  Polished out;
+  out.before = evaluate_route(model, finish(found.front().route), sc.v_uav.convert_to<double>()).least_speed;
+  out.after = evaluate_route(model, finish(*polished), sc.v_uav.convert_to<double>()).least_speed;
+  const Corridor corridor(sc.path, sc.w);
+  out.gap_free = verify_spatial(corridor, exact_plan(sc.path, finish(*polished), "test"), sc.f).gap_free;
+  return out;
+}
+
+Scenario half_turn() {
+  return Scenario{"half turn", Path({0, 0}, {1, 0}, {LinePiece{200}, ArcPiece{200, Turn::left, Rational(1), std::nullopt},
+                                                   ArcPiece{200, Turn::left, Rational(1), std::nullopt}, LinePiece{200}}),
+                  400, 100, 5, 25};
+}
+
+TEST(RoutePolish, NeedsLessSpeedByTheModelAndLeavesNoGap) {
+  const auto polished = polish_best(half_turn(), true);
+  ASSERT_TRUE(polished.has_value());
+  EXPECT_LT(polished->after, polished->before);
+  EXPECT_EQ(polished->gap_free, Certainty::yes);
+}
+
+// The scoring grid (f/25) does not see every sliver a moved column opens;
+// the gap check (f/200) does, and its reverts close them.
+TEST(RoutePolish, WithoutTheGapCheckThePolishOpensAGap) {
+  const auto polished = polish_best(half_turn(), false);
+  ASSERT_TRUE(polished.has_value());
+  EXPECT_EQ(polished->gap_free, Certainty::no);
+}
+
+// The gap check over a stretch of stations: a traversal across a straight
+// corridor at s = 150 covers the stations within f/2 of it, not one
+// further.
+TEST(RoutePolish, TheGapCheckTestsOnlyItsStations) {
+  const Scenario sc{"line", Path({0, 0}, {1, 0}, {LinePiece{400}}), 400, 100, 5, 25};
+  const CoverModel checker(sc, 0.5);
+  const std::vector<FloatLeg> legs = {line_leg({150, 200}, {150, -200})};
+  const auto station = [&](double s) { return static_cast<std::size_t>(s / checker.station_spacing()); };
+  EXPECT_TRUE(checker.covers_stations(legs, station(101), station(199)));
+  EXPECT_FALSE(checker.covers_stations(legs, station(101), station(201)));
+  EXPECT_FALSE(checker.covers_stations(legs, station(99), station(150)));
+  EXPECT_TRUE(checker.covers_stations(legs, station(300), station(300)));  // no station
+  EXPECT_FALSE(checker.covers_stations({}, station(150), station(151)));
+}
+
+}  // namespace
+}  // namespace clm::approx
