@@ -3,12 +3,14 @@
 #include "geometry/tolerances.h"
 #include "planner/clm_certified_planner.h"
 #include "planner/internal/cover_model.h"
+#include "planner/internal/route_polish.h"
 #include "planner/internal/route_search.h"
 #include "planner/internal/route_searches_in_workers.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <optional>
 
 namespace clm {
@@ -19,6 +21,8 @@ namespace {
 /// of its routes, as fractions of f (4 m and 2 m at f = 100 m).
 constexpr double kSearchSpacing = 1.0 / 25;
 constexpr double kRankingSpacing = 1.0 / 50;
+/// ... and of the gap check of polished routes (route_polish.h).
+constexpr double kGapCheckSpacing = 1.0 / 200;
 /// Lane block lengths the least-speed search proposes, arc length in f.
 const std::vector<double> kLaneBlockLengths = {1.0, 1.5, 2.0, 3.0, 4.0};
 /// Beam width of the coverage search: at 20 m/s, against 64, r200 88.72 %
@@ -184,6 +188,10 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
   };
   const Plan reference = ClmCertifiedPlanner().plan(scenario);
   options.reference = float_legs_of(reference);
+  // The polish's gap check (route_polish.h), made before the workers fork
+  // so that they share it.
+  std::unique_ptr<approx::CoverModel> checker;
+  if (objective == approx::SearchObjective::least_speed) checker = std::make_unique<approx::CoverModel>(scenario, f * kGapCheckSpacing);
   const auto search_twice = [&](approx::RouteSearchOptions o) {
     std::vector<approx::SearchedRoute> found = approx::search_routes(coarse, scenario, o);
     if (!found.empty()) {
@@ -191,6 +199,16 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
       o.reference = approx::float_legs(coarse.path(), found.front().route);
       auto again = approx::search_routes(coarse, scenario, o);
       found.insert(found.end(), again.begin(), again.end());
+    }
+    // The best route's traversals moved between the beam's chord positions
+    // (route_polish.h), a candidate of the same family.
+    if (objective == approx::SearchObjective::least_speed && !found.empty()) {
+      const auto best = std::min_element(found.begin(), found.end(), [](const auto& a, const auto& b) {
+        return a.least_speed < b.least_speed;
+      });
+      if (auto polished = approx::polish_route(coarse, checker.get(), scenario, best->route, extended)) {
+        found.insert(found.begin(), approx::evaluate_route(coarse, *polished, v));
+      }
     }
     return found;
   };
