@@ -23,6 +23,11 @@ constexpr double kSearchSpacing = 1.0 / 25;
 constexpr double kRankingSpacing = 1.0 / 50;
 /// ... and of the gap check of polished routes (route_polish.h).
 constexpr double kGapCheckSpacing = 1.0 / 200;
+/// The polish scores on the ranking grid where it has at most this many
+/// samples, else on the search grid: on r400 (166000) the finer grid's
+/// polish certifies 23.92 m/s against 24.00, at four times the cost, which
+/// random (449000) or spiral (276000) could not afford within 2 minutes.
+constexpr std::size_t kFinePolishMaxSamples = 200000;
 /// Lane block lengths the least-speed search proposes, arc length in f.
 const std::vector<double> kLaneBlockLengths = {1.0, 1.5, 2.0, 3.0, 4.0};
 /// Beam width of the coverage search: at 20 m/s, against 64, r200 88.72 %
@@ -206,7 +211,8 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
       const auto best = std::min_element(found.begin(), found.end(), [](const auto& a, const auto& b) {
         return a.least_speed < b.least_speed;
       });
-      if (auto polished = approx::polish_route(coarse, checker.get(), scenario, best->route, extended)) {
+      const approx::CoverModel& scoring = fine.samples().size() <= kFinePolishMaxSamples ? fine : coarse;
+      if (auto polished = approx::polish_route(scoring, checker.get(), scenario, best->route, extended)) {
         found.insert(found.begin(), approx::evaluate_route(coarse, *polished, v));
       }
     }
