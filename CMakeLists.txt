@@ -159,6 +159,7 @@ add_library(clm_planner
   planner/team_plan.cpp
   planner/team_planner.cpp
   planner/plan_search.cpp
+  planner/gap_spurs.cpp
   planner/team_search.cpp
   planner/lane_route_search.cpp
   planner/internal/float_geometry.cpp
@@ -343,6 +344,7 @@ if(CLM_BUILD_TESTS)
     tests/proofs/plan_swaths_test.cpp
     tests/parallel/worker_process_test.cpp
     tests/planner/route_polish_test.cpp
+    tests/planner/gap_spurs_test.cpp
     tests/planner/route_searches_in_workers_test.cpp
     tests/app/io/json_document_test.cpp
     tests/app/io/scenario_reader_test.cpp

@@ -2,6 +2,7 @@
 
 #include "geometry/input_error.h"
 #include "planner/clm_certified_planner.h"
+#include "planner/gap_spurs.h"
 #include "planner/plan_search.h"
 #include "planner/team_planner.h"
 #include "planner/team_search.h"
@@ -45,10 +46,15 @@ enum class GapRepair { off, on };
 SpatialResult verify_with_repairs(const Scenario& scenario, const Corridor& corridor, Plan& plan, GapRepair repair) {
   SpatialResult spatial = verify_spatial(corridor, plan, scenario.f);
   for (int round = 0; repair == GapRepair::on && round < kRepairRounds && spatial.gap_free == Certainty::no; ++round) {
-    std::vector<Point2> witnesses;
-    for (const auto& gap : spatial.gaps) witnesses.push_back(gap.witness);
-    Plan repaired = extend_traversals_toward(plan, scenario.f, witnesses, repair_margin(scenario));
-    if (repaired.legs.size() == plan.legs.size()) break;  // nothing to extend
+    // A gap beyond a traversal's end: that end reaches further; any other
+    // (a sliver beside a lane): a spur from the leg beside it.
+    std::vector<Point2> beyond_ends, beside_legs;
+    for (const auto& gap : spatial.gaps) {
+      (nearest_traversal_end(plan, scenario.f, gap.witness) ? beyond_ends : beside_legs).push_back(gap.witness);
+    }
+    Plan repaired = extend_traversals_toward(plan, scenario.f, beyond_ends, repair_margin(scenario));
+    repaired = add_spurs_toward(repaired, scenario.f, beside_legs, repair_margin(scenario));
+    if (repaired.legs.size() == plan.legs.size()) break;  // nothing to extend or spur
     plan = std::move(repaired);
     spatial = verify_spatial(corridor, plan, scenario.f);
   }

@@ -1,0 +1,27 @@
+#pragma once
+/// \file A repair for thin gaps beside a leg's swath, where no traversal
+/// end lies before them (extend_traversals_toward, plan_search.h, handles
+/// those): a sliver between two lanes, or between a lane and the band a
+/// zigzag maps, a few centimetres wide where the swath edges of two moves
+/// along the path almost meet. The repair flies out of the nearest leg at
+/// the point beside the gap point and back, just far enough that the
+/// footprint at the spur's tip holds the point with `margin` to spare; the
+/// square there, f wide along the leg, closes up to f of the sliver.
+
+#include "planner/plan.h"
+
+#include <vector>
+
+namespace clm {
+
+/// For each point, the moving leg (line or arc) whose centre line passes
+/// nearest to it, at a point of that leg beside it, gets an out-and-back
+/// spur toward it when the point lies at most f / 4 beyond the leg's half
+/// footprint; the spur's length is that distance plus `margin`, rounded up.
+/// The leg is split there (an arc at a rational rotation, so every point
+/// stays exact). Points no leg passes within f / 2 + f / 4 of are left;
+/// returns the plan unchanged when no point gets a spur. The decision which
+/// leg and where is made in doubles: the repaired plan is verified again.
+Plan add_spurs_toward(const Plan& plan, const Rational& f, const std::vector<Point2>& points, const Rational& margin);
+
+}  // namespace clm

@@ -1,0 +1,107 @@
+// The spur repair (planner/gap_spurs.h): slivers between two lanes, on a
+// line and on an arc, closed by spurs from the leg beside them; each verdict
+// comes from the exact spatial verifier.
+
+#include "planner/gap_spurs.h"
+
+#include "geometry/corridor.h"
+#include "geometry/rotation.h"
+#include "proofs/spatial_verifier.h"
+
+#include <gtest/gtest.h>
+
+namespace clm {
+namespace {
+
+/// Up to `rounds` repairs of the verifier's gap witnesses, as the
+/// certified planners make them; the final verdict.
+Certainty repaired(const Corridor& corridor, Plan& plan, const Rational& f, int rounds) {
+  SpatialResult spatial = verify_spatial(corridor, plan, f);
+  for (int round = 0; round < rounds && spatial.gap_free == Certainty::no; ++round) {
+    std::vector<Point2> witnesses;
+    for (const auto& gap : spatial.gaps) witnesses.push_back(gap.witness);
+    plan = add_spurs_toward(plan, f, witnesses, f / 50);
+    spatial = verify_spatial(corridor, plan, f);
+  }
+  return spatial.gap_free;
+}
+
+Plan plan_of(std::vector<Leg> legs) {
+  Plan plan;
+  plan.start = std::visit([](const auto& leg) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(leg)>, HoverLeg>) return Point2{};
+    else return leg.from;
+  }, legs.front());
+  plan.legs = std::move(legs);
+  plan.roles.assign(plan.legs.size(), LegRole::transit);
+  return plan;
+}
+
+// A straight corridor 200 m wide, f = 100: a lane at offset 50 and one at
+// -50.1 leave a strip 0.1 m wide along the first 100 m (the step between
+// them covers the rest).
+TEST(GapSpurs, CloseASliverBetweenTwoLanesOnALine) {
+  const Rational w = 200, f = 100;
+  const Path path({0, 0}, {1, 0}, {LinePiece{200}});
+  const Corridor corridor(path, w);
+  const Rational low = -Rational(501, 10);
+  Plan plan = plan_of({LineLeg{{50, 50}, {150, 50}}, LineLeg{{150, 50}, {150, low}}, LineLeg{{150, low}, {50, low}}});
+  ASSERT_EQ(verify_spatial(corridor, plan, f).gap_free, Certainty::no);
+  const std::size_t legs_before = plan.legs.size();
+  EXPECT_EQ(repaired(corridor, plan, f, 3), Certainty::yes);
+  EXPECT_GT(plan.legs.size(), legs_before);
+  // Every spur is short: the 0.1 m of sliver plus the margin (2 m), rounded
+  // up to 1 cm; the step between the lanes stays the only other across move.
+  std::size_t spurs = 0;
+  for (const auto& leg : plan.legs) {
+    const auto& line = std::get<LineLeg>(leg);
+    if (line.from.x != line.to.x || line.from.x == 150) continue;
+    ++spurs;
+    EXPECT_LE(abs(line.to.y - line.from.y), Rational(211, 100));
+  }
+  EXPECT_GE(spurs, 2u);  // out and back
+}
+
+// A left arc of radius 400, w = 200: lanes at radius 450 and 340 (offsets
+// -50 and 60). The inner lane's swath reaches radius sqrt(390^2 + 50^2) =
+// 393.2 only, so a band about 6.8 m wide is left between them; spurs from
+// the inner lane, radial and exact, close it.
+TEST(GapSpurs, CloseABandBesideAnArcLane) {
+  const Rational w = 200, f = 100;
+  const Path path({0, 0}, {1, 0}, {ArcPiece{400, Turn::left, Rational(1, 8), std::nullopt}});
+  const Corridor corridor(path, w);
+  const Point2 center{0, 400};
+  const Rotation turn = Rotation::from_tan_half(Rational(1, 8));
+  const auto at = [&](const Rational& rho, bool turned) {
+    const Vec2 down{0, -rho};
+    return center + (turned ? turn.apply(down) : down);
+  };
+  // Out along the outer lane, in along the arc's end, back along the inner
+  // lane: three legs, each exact (the radial step has length 110).
+  Plan plan = plan_of({ArcLeg{center, at(450, false), at(450, true), true}, LineLeg{at(450, true), at(340, true)},
+                       ArcLeg{center, at(340, true), at(340, false), false}});
+  ASSERT_EQ(verify_spatial(corridor, plan, f).gap_free, Certainty::no);
+  EXPECT_EQ(repaired(corridor, plan, f, 3), Certainty::yes);
+  // Every spur runs along a radius (the step too) and reaches at most f/4 +
+  // margin + 1 cm beyond a lane's half footprint.
+  for (const auto& leg : plan.legs) {
+    const auto* line = std::get_if<LineLeg>(&leg);
+    if (line == nullptr) continue;
+    EXPECT_EQ(cross(line->from - center, line->to - center), 0);
+    if (line->from != at(450, true)) {
+      EXPECT_LE(squared_length(line->to - line->from), Rational(2701, 100) * Rational(2701, 100));
+    }
+  }
+}
+
+// A point no leg passes within f/2 + f/4 of gets no spur: the repair is for
+// slivers, not for a missing part of the plan.
+TEST(GapSpurs, LeaveAFarPointAlone) {
+  const Rational f = 100;
+  const Plan plan = plan_of({LineLeg{{50, 50}, {150, 50}}});
+  const Plan out = add_spurs_toward(plan, f, {Point2{100, -30}}, f / 50);
+  EXPECT_EQ(out.legs, plan.legs);
+}
+
+}  // namespace
+}  // namespace clm
