@@ -16,11 +16,12 @@ double to_double(const Rational& q) { return q.convert_to<double>(); }
 
 /// Where on a leg a spur leaves: the leg's parameter there (a line's
 /// fraction of its length, an arc's angle from its start), the exact point,
-/// and the spur's tip.
+/// the spur's tip and its length.
 struct Spur {
   double at = 0;
   Point2 from;
   Point2 tip;
+  Rational reach;
 };
 
 /// The point of `leg` beside x (the foot of the perpendicular from x, or the
@@ -28,18 +29,21 @@ struct Spur {
 struct Foot {
   double at = 0;
   double distance = 0;
+  /// x lies beside the leg (across from its foot, or within the end
+  /// square's reach beyond an end): the spur leaves along the normal, whose
+  /// tip square then runs along the sliver; otherwise straight toward x.
+  bool beside = true;
 };
 
-/// On a line the foot may be an end: a spur there along the normal still
-/// holds points up to f/2 beyond it in its square (up to `beyond` here).
+/// `beyond`: how far past an end a point still counts as beside the line.
 std::optional<Foot> foot_on(const LineLeg& leg, const Point2& x, double beyond) {
   const double dx = to_double(leg.to.x - leg.from.x), dy = to_double(leg.to.y - leg.from.y);
   const double l2 = dx * dx + dy * dy;
   if (l2 <= 0) return std::nullopt;
   const double px = to_double(x.x - leg.from.x), py = to_double(x.y - leg.from.y);
-  const double along = (px * dx + py * dy) / l2, length = std::sqrt(l2);
-  if (std::max(-along, along - 1) * length > beyond) return std::nullopt;
-  return Foot{std::clamp(along, 0.0, 1.0), std::abs(px * dy - py * dx) / length};
+  const double along = (px * dx + py * dy) / l2, length = std::sqrt(l2), t = std::clamp(along, 0.0, 1.0);
+  if (std::max(-along, along - 1) * length <= beyond) return Foot{t, std::abs(px * dy - py * dx) / length, true};
+  return Foot{t, std::hypot(px - t * dx, py - t * dy), false};
 }
 
 /// An arc's angle from its start to the direction of v, in [0, 2 pi),
@@ -56,8 +60,10 @@ std::optional<Foot> foot_on(const ArcLeg& leg, const Point2& x) {
   const double vx = to_double(x.x - leg.center.x), vy = to_double(x.y - leg.center.y);
   const double sweep = angle_along(leg, to_double(leg.to.x - leg.center.x), to_double(leg.to.y - leg.center.y));
   const double a = angle_along(leg, vx, vy);
-  // Beyond the arc's ends (or at them) the neighbouring leg's end is the foot.
-  if (rho <= 0 || a <= 1e-7 || a >= sweep - 1e-7) return std::nullopt;
+  if (rho <= 0 || sweep <= 0) return std::nullopt;
+  // Beyond the arc's ends the nearer end is the foot (the neighbouring
+  // leg's end too, so the arc leaves it to that leg).
+  if (a <= 1e-7 || a >= sweep - 1e-7) return std::nullopt;
   return Foot{a, std::abs(std::hypot(vx, vy) - rho)};
 }
 
@@ -82,25 +88,25 @@ std::optional<Rational> rational_sqrt(const Rational& q) {
   return Rational(sp) / Rational(sr);
 }
 
-/// The unit normal of the leg at p, toward x, when it is rational (a line
-/// of rational length, an arc of rational radius): a spur along it has a
-/// rational length, so its swath stays exact.
-std::optional<Vec2> normal_toward(const LineLeg& leg, const Point2&, const Point2& x) {
-  const Vec2 d = leg.to - leg.from;
-  const auto length = rational_sqrt(squared_length(d));
+/// v / |v| when |v| is rational.
+std::optional<Vec2> exact_unit(const Vec2& v) {
+  const auto length = rational_sqrt(squared_length(v));
   if (!length || *length == 0) return std::nullopt;
-  Vec2 n{-d.y / *length, d.x / *length};
-  if (dot(x - leg.from, n) < 0) n = Vec2{-n.x, -n.y};
-  return n;
+  return Vec2{v.x / *length, v.y / *length};
 }
 
-std::optional<Vec2> normal_toward(const ArcLeg& leg, const Point2& p, const Point2& x) {
-  const Vec2 r = p - leg.center;
-  const auto rho = rational_sqrt(squared_length(r));
-  if (!rho || *rho == 0) return std::nullopt;
-  Vec2 n{r.x / *rho, r.y / *rho};
-  if (dot(x - p, n) < 0) n = Vec2{-n.x, -n.y};
-  return n;
+/// A rational unit vector within 1e-9 rad of the direction of (dx, dy)
+/// (a rotation of (1, 0) by a rational tan(theta/2)), so that a spur along
+/// it has a rational length and an exact swath.
+Vec2 rational_direction(double dx, double dy) {
+  const double theta = std::atan2(dy, dx);
+  // tan(theta/2) stays within [-1, 1] for |theta| <= pi/2; beyond, the
+  // opposite direction is rotated and negated.
+  const bool flip = std::abs(theta) > kTwoPi / 4;
+  const double half = std::tan((flip ? (theta > 0 ? theta - kTwoPi / 2 : theta + kTwoPi / 2) : theta) / 2);
+  const Rational u = simplest_rational_between(Rational(half) - Rational(1, 1000000000), Rational(half) + Rational(1, 1000000000));
+  const Vec2 v = Rotation::from_tan_half(u).apply(Vec2{1, 0});
+  return flip ? Vec2{-v.x, -v.y} : v;
 }
 
 /// q rounded up to a multiple of 1/100.
@@ -135,31 +141,54 @@ void split_with_spurs(const L& leg, std::vector<Spur> spurs, LegRole role, std::
   }
 }
 
+/// The spur toward x and the leg it leaves, when one qualifies.
+std::optional<std::pair<std::size_t, Spur>> spur_of(const Plan& plan, const Rational& f, const Point2& x, const Rational& margin) {
+  const double half = to_double(f) / 2, most = to_double(f) / 4;
+  std::optional<std::size_t> best;
+  Foot nearest;
+  for (std::size_t i = 0; i < plan.legs.size(); ++i) {
+    std::optional<Foot> foot;
+    if (const auto* line = std::get_if<LineLeg>(&plan.legs[i])) foot = foot_on(*line, x, half - to_double(margin));
+    if (const auto* arc = std::get_if<ArcLeg>(&plan.legs[i])) foot = foot_on(*arc, x);
+    if (foot && (!best || foot->distance < nearest.distance)) best = i, nearest = *foot;
+  }
+  if (!best || nearest.distance > half + most || nearest.distance <= 0) return std::nullopt;
+  Point2 p;
+  std::optional<Vec2> normal;  // the leg's normal at p, exact when it can be
+  if (const auto* line = std::get_if<LineLeg>(&plan.legs[*best])) {
+    p = point_at(*line, nearest.at);
+    const Vec2 d = line->to - line->from;
+    normal = exact_unit(Vec2{-d.y, d.x});
+    if (!normal) normal = rational_direction(-to_double(d.y), to_double(d.x));
+  }
+  if (const auto* arc = std::get_if<ArcLeg>(&plan.legs[*best])) {
+    p = point_at(*arc, nearest.at);
+    normal = exact_unit(p - arc->center);
+    if (!normal) normal = rational_direction(to_double(p.x - arc->center.x), to_double(p.y - arc->center.y));
+  }
+  Vec2 n = nearest.beside ? *normal : rational_direction(to_double(x.x - p.x), to_double(x.y - p.y));
+  if (dot(x - p, n) < 0) n = Vec2{-n.x, -n.y};
+  // Far enough that x lies f/2 - margin ahead of the tip's square centre.
+  const Rational reach = ceil_centimetres(std::max(Rational(0), Rational(nearest.distance) - f / 2) + margin);
+  const Spur spur{nearest.at, p, p + reach * n, reach};
+  return std::make_pair(*best, spur);
+}
+
 }  // namespace
 
+std::optional<Rational> spur_reach(const Plan& plan, const Rational& f, const Point2& point, const Rational& margin) {
+  if (const auto spur = spur_of(plan, f, point, margin)) return spur->second.reach;
+  return std::nullopt;
+}
+
 Plan add_spurs_toward(const Plan& plan, const Rational& f, const std::vector<Point2>& points, const Rational& margin) {
-  const double half = to_double(f) / 2, most = to_double(f) / 4;
   std::vector<std::vector<Spur>> spurs(plan.legs.size());
   bool any = false;
   for (const Point2& x : points) {
-    std::optional<std::size_t> best;
-    Foot nearest;
-    for (std::size_t i = 0; i < plan.legs.size(); ++i) {
-      std::optional<Foot> foot;
-      if (const auto* line = std::get_if<LineLeg>(&plan.legs[i])) foot = foot_on(*line, x, half - to_double(margin));
-      if (const auto* arc = std::get_if<ArcLeg>(&plan.legs[i])) foot = foot_on(*arc, x);
-      if (foot && (!best || foot->distance < nearest.distance)) best = i, nearest = *foot;
+    if (const auto spur = spur_of(plan, f, x, margin)) {
+      spurs[spur->first].push_back(spur->second);
+      any = true;
     }
-    if (!best || nearest.distance > half + most || nearest.distance <= 0) continue;
-    Point2 p;
-    std::optional<Vec2> n;
-    if (const auto* line = std::get_if<LineLeg>(&plan.legs[*best])) p = point_at(*line, nearest.at), n = normal_toward(*line, p, x);
-    if (const auto* arc = std::get_if<ArcLeg>(&plan.legs[*best])) p = point_at(*arc, nearest.at), n = normal_toward(*arc, p, x);
-    if (!n) continue;
-    // Far enough that x lies f/2 - margin ahead of the tip's square centre.
-    const Rational reach = ceil_centimetres(std::max(Rational(0), Rational(nearest.distance) - f / 2) + margin);
-    spurs[*best].push_back(Spur{nearest.at, p, p + reach * *n});
-    any = true;
   }
   if (!any) return plan;
   Plan out = plan;

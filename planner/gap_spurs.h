@@ -10,6 +10,7 @@
 
 #include "planner/plan.h"
 
+#include <optional>
 #include <vector>
 
 namespace clm {
@@ -23,5 +24,9 @@ namespace clm {
 /// returns the plan unchanged when no point gets a spur. The decision which
 /// leg and where is made in doubles: the repaired plan is verified again.
 Plan add_spurs_toward(const Plan& plan, const Rational& f, const std::vector<Point2>& points, const Rational& margin);
+
+/// The length of the spur add_spurs_toward would fly toward `point` (one
+/// way), if any.
+std::optional<Rational> spur_reach(const Plan& plan, const Rational& f, const Point2& point, const Rational& margin);
 
 }  // namespace clm

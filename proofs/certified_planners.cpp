@@ -46,11 +46,16 @@ enum class GapRepair { off, on };
 SpatialResult verify_with_repairs(const Scenario& scenario, const Corridor& corridor, Plan& plan, GapRepair repair) {
   SpatialResult spatial = verify_spatial(corridor, plan, scenario.f);
   for (int round = 0; repair == GapRepair::on && round < kRepairRounds && spatial.gap_free == Certainty::no; ++round) {
-    // A gap beyond a traversal's end: that end reaches further; any other
-    // (a sliver beside a lane): a spur from the leg beside it.
+    // Each gap gets the shorter of two repairs: the traversal end it lies
+    // beyond reaches further, or a spur from the leg beside it (a sliver
+    // beside a lane). On random a witness 248 m beyond a traversal's end,
+    // 2 m beside a lane, was repaired by a 250 m extension: certified 26.09
+    // m/s for a candidate the model put at 24.74.
     std::vector<Point2> beyond_ends, beside_legs;
     for (const auto& gap : spatial.gaps) {
-      (nearest_traversal_end(plan, scenario.f, gap.witness) ? beyond_ends : beside_legs).push_back(gap.witness);
+      const auto end = nearest_traversal_end(plan, scenario.f, gap.witness);
+      const auto spur = spur_reach(plan, scenario.f, gap.witness, repair_margin(scenario));
+      (end && (!spur || end->ahead <= *spur) ? beyond_ends : beside_legs).push_back(gap.witness);
     }
     Plan repaired = extend_traversals_toward(plan, scenario.f, beyond_ends, repair_margin(scenario));
     repaired = add_spurs_toward(repaired, scenario.f, beside_legs, repair_margin(scenario));

@@ -82,8 +82,9 @@ TEST(GapSpurs, CloseABandBesideAnArcLane) {
                        ArcLeg{center, at(340, true), at(340, false), false}});
   ASSERT_EQ(verify_spatial(corridor, plan, f).gap_free, Certainty::no);
   EXPECT_EQ(repaired(corridor, plan, f, 3), Certainty::yes);
-  // Every spur runs along a radius (the step too) and reaches at most f/4 +
-  // margin + 1 cm beyond a lane's half footprint.
+  // Every spur runs along a radius (the step too: exactly, as the radii of
+  // these lanes are rational) and reaches at most f/4 + margin + 1 cm
+  // beyond a lane's half footprint.
   for (const auto& leg : plan.legs) {
     const auto* line = std::get_if<LineLeg>(&leg);
     if (line == nullptr) continue;
