@@ -15,14 +15,18 @@
 
 namespace clm {
 
-/// For each point, the moving leg (line or arc) whose centre line passes
-/// nearest to it, at a point of that leg beside it, gets an out-and-back
-/// spur toward it when the point lies at most f / 4 beyond the leg's half
-/// footprint; the spur's length is that distance plus `margin`, rounded up.
-/// The leg is split there (an arc at a rational rotation, so every point
-/// stays exact). Points no leg passes within f / 2 + f / 4 of are left;
-/// returns the plan unchanged when no point gets a spur. The decision which
-/// leg and where is made in doubles: the repaired plan is verified again.
+/// For each point, the moving leg (line or arc) that passes nearest to it
+/// gets an out-and-back spur toward it when the point lies at most f / 4
+/// beyond that leg's half footprint; the spur's length is that distance plus
+/// `margin`, rounded up to 1 cm. A point beside the leg (across from it, or
+/// less than f/2 - margin past a line's end) gets a spur along the leg's
+/// normal, so that the tip's square runs along the sliver; any other a spur
+/// straight toward it (a rational unit direction within 1e-9 rad, so the
+/// spur's length is rational and its swath exact). The leg is split there
+/// (an arc at a rational rotation, so every point stays exact). Points no
+/// leg passes within f / 2 + f / 4 of are left; returns the plan unchanged
+/// when no point gets a spur. The decision which leg and where is made in
+/// doubles: the repaired plan is verified again.
 Plan add_spurs_toward(const Plan& plan, const Rational& f, const std::vector<Point2>& points, const Rational& margin);
 
 /// The length of the spur add_spurs_toward would fly toward `point` (one

@@ -95,6 +95,29 @@ TEST(GapSpurs, CloseABandBesideAnArcLane) {
   }
 }
 
+// A point 60 m past a lane's end and 10 m to its side is not beside it: the
+// spur leaves the end straight toward it, and the square at its tip holds
+// the point (checked exactly in the spur's own frame).
+TEST(GapSpurs, ReachAPointPastALegsEndStraightTowardIt) {
+  const Rational f = 100, margin = f / 50;
+  const Plan plan = plan_of({LineLeg{{50, 50}, {150, 50}}});
+  const Point2 x{210, 60};
+  const Plan out = add_spurs_toward(plan, f, {x}, margin);
+  ASSERT_EQ(out.legs.size(), 3u);
+  const auto& spur = std::get<LineLeg>(out.legs[1]);
+  EXPECT_EQ(spur.from, (Point2{150, 50}));
+  EXPECT_EQ(std::get<LineLeg>(out.legs[2]), (LineLeg{spur.to, spur.from}));
+  const auto reach = spur_reach(plan, f, x, margin);
+  ASSERT_TRUE(reach);
+  // sqrt(60^2 + 10^2) - 50 + 2 = 12.83 m, rounded up to 1 cm.
+  EXPECT_EQ(*reach, Rational(1283, 100));
+  EXPECT_EQ(squared_length(spur.to - spur.from), *reach * *reach);
+  const Vec2 n{(spur.to.x - spur.from.x) / *reach, (spur.to.y - spur.from.y) / *reach};
+  EXPECT_LE(abs(dot(x - spur.to, n)), f / 2);
+  EXPECT_LE(abs(cross(n, x - spur.to)), f / 2);
+  EXPECT_GE(dot(x - spur.to, n), f / 2 - margin - Rational(1, 100));
+}
+
 // A point no leg passes within f/2 + f/4 of gets no spur: the repair is for
 // slivers, not for a missing part of the plan.
 TEST(GapSpurs, LeaveAFarPointAlone) {
