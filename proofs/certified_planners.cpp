@@ -335,24 +335,30 @@ TeamSearchResult named_team(const Scenario& scenario, const std::string& planner
   return out;
 }
 
-/// verify_with_repairs for a team: each gap witness extends the traversal
-/// end, of whichever UAV, that it lies beyond by the least distance.
+/// verify_with_repairs for a team: each gap witness gets the shortest
+/// repair of any UAV's plan, an extension of the traversal end it lies
+/// beyond or a spur from the leg beside it.
 SpatialResult verify_team_with_repairs(const Scenario& scenario, const Corridor& corridor, TeamPlan& team) {
   SpatialResult spatial = verify_spatial(corridor, team, scenario.f);
+  const Rational margin = repair_margin(scenario);
   for (int round = 0; round < kRepairRounds && spatial.gap_free == Certainty::no; ++round) {
-    std::vector<std::vector<Point2>> mine(team.size());
+    std::vector<std::vector<Point2>> beyond_ends(team.size()), beside_legs(team.size());
     for (const auto& gap : spatial.gaps) {
-      std::optional<std::pair<std::size_t, Rational>> best;
+      std::optional<std::pair<std::size_t, Rational>> best;  // UAV, length
+      bool spur = false;
       for (std::size_t j = 0; j < team.size(); ++j) {
         const auto end = nearest_traversal_end(team.uavs[j], scenario.f, gap.witness);
-        if (end && (!best || end->ahead < best->second)) best = std::make_pair(j, end->ahead);
+        if (end && (!best || end->ahead < best->second)) best = std::make_pair(j, end->ahead), spur = false;
+        const auto reach = spur_reach(team.uavs[j], scenario.f, gap.witness, margin);
+        if (reach && (!best || *reach < best->second)) best = std::make_pair(j, *reach), spur = true;
       }
-      if (best) mine[best->first].push_back(gap.witness);
+      if (best) (spur ? beside_legs : beyond_ends)[best->first].push_back(gap.witness);
     }
     bool changed = false;
     for (std::size_t j = 0; j < team.size(); ++j) {
-      if (mine[j].empty()) continue;
-      Plan repaired = extend_traversals_toward(team.uavs[j], scenario.f, mine[j], repair_margin(scenario));
+      if (beyond_ends[j].empty() && beside_legs[j].empty()) continue;
+      Plan repaired = extend_traversals_toward(team.uavs[j], scenario.f, beyond_ends[j], margin);
+      repaired = add_spurs_toward(repaired, scenario.f, beside_legs[j], margin);
       changed = changed || repaired.legs.size() != team.uavs[j].legs.size();
       team.uavs[j] = std::move(repaired);
     }
