@@ -16,6 +16,13 @@ unsigned strip_factor(Integer& d, unsigned p) {
 
 }  // namespace
 
+Rational ceil_centimetres(const Rational& q) {
+  const Rational scaled = q * 100;
+  Integer whole = boost::multiprecision::numerator(scaled) / boost::multiprecision::denominator(scaled);
+  if (Rational(whole) < scaled) whole += 1;
+  return Rational(whole) / 100;
+}
+
 std::string to_exact_string(const Rational& q) {
   Integer num = boost::multiprecision::numerator(q);
   Integer den = boost::multiprecision::denominator(q);

@@ -36,6 +36,10 @@ inline Vec2 left_normal(const Vec2& a) { return {-a.y, a.x}; }
 /// Squared Euclidean length.
 inline Rational squared_length(const Vec2& a) { return dot(a, a); }
 
+/// q rounded up to a multiple of 1/100 (repairs round their lengths up to
+/// centimetres, so that the plans they edit stay short to write).
+Rational ceil_centimetres(const Rational& q);
+
 /// Exact text of a rational: an integer, a terminating decimal, or "p/q".
 std::string to_exact_string(const Rational& q);
 

@@ -1,5 +1,6 @@
 #include "planner/gap_spurs.h"
 
+#include "geometry/quadratic_root.h"
 #include "geometry/rotation.h"
 
 #include <algorithm>
@@ -80,17 +81,9 @@ Point2 point_at(const ArcLeg& leg, double at) {
   return leg.center + Rotation::from_tan_half(u).apply(leg.from - leg.center);
 }
 
-/// sqrt(q) when it is rational.
-std::optional<Rational> rational_sqrt(const Rational& q) {
-  const Integer p = boost::multiprecision::numerator(q), r = boost::multiprecision::denominator(q);
-  const Integer sp = boost::multiprecision::sqrt(p), sr = boost::multiprecision::sqrt(r);
-  if (sp * sp != p || sr * sr != r) return std::nullopt;
-  return Rational(sp) / Rational(sr);
-}
-
 /// v / |v| when |v| is rational.
 std::optional<Vec2> exact_unit(const Vec2& v) {
-  const auto length = rational_sqrt(squared_length(v));
+  const auto length = exact_sqrt(squared_length(v));
   if (!length || *length == 0) return std::nullopt;
   return Vec2{v.x / *length, v.y / *length};
 }
@@ -107,14 +100,6 @@ Vec2 rational_direction(double dx, double dy) {
   const Rational u = simplest_rational_between(Rational(half) - Rational(1, 1000000000), Rational(half) + Rational(1, 1000000000));
   const Vec2 v = Rotation::from_tan_half(u).apply(Vec2{1, 0});
   return flip ? Vec2{-v.x, -v.y} : v;
-}
-
-/// q rounded up to a multiple of 1/100.
-Rational ceil_centimetres(const Rational& q) {
-  const Rational scaled = q * 100;
-  Integer whole = boost::multiprecision::numerator(scaled) / boost::multiprecision::denominator(scaled);
-  if (Rational(whole) < scaled) whole += 1;
-  return Rational(whole) / 100;
 }
 
 /// The leg pieces of `leg` split at the spurs' points, with the spurs flown

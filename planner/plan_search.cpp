@@ -1,5 +1,6 @@
 #include "planner/plan_search.h"
 
+#include "geometry/quadratic_root.h"
 #include "geometry/tolerances.h"
 #include "planner/clm_certified_planner.h"
 #include "planner/internal/cover_model.h"
@@ -340,20 +341,9 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
 
 /// The exact unit direction of a line leg, when its length is rational.
 std::optional<Vec2> unit_direction(const LineLeg& leg) {
-  const Rational l2 = squared_length(leg.to - leg.from);
-  const Integer p = boost::multiprecision::numerator(l2), q = boost::multiprecision::denominator(l2);
-  const Integer rp = boost::multiprecision::sqrt(p), rq = boost::multiprecision::sqrt(q);
-  if (rp * rp != p || rq * rq != q || rp == 0) return std::nullopt;
-  const Rational length = Rational(rp) / Rational(rq);
-  return Vec2{(leg.to.x - leg.from.x) / length, (leg.to.y - leg.from.y) / length};
-}
-
-/// q rounded up to a multiple of 1/100.
-Rational ceil_centimetres(const Rational& q) {
-  const Rational scaled = q * 100;
-  Integer whole = boost::multiprecision::numerator(scaled) / boost::multiprecision::denominator(scaled);
-  if (Rational(whole) < scaled) whole += 1;
-  return Rational(whole) / 100;
+  const auto length = exact_sqrt(squared_length(leg.to - leg.from));
+  if (!length || *length == 0) return std::nullopt;
+  return Vec2{(leg.to.x - leg.from.x) / *length, (leg.to.y - leg.from.y) / *length};
 }
 
 }  // namespace

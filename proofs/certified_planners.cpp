@@ -48,9 +48,9 @@ SpatialResult verify_with_repairs(const Scenario& scenario, const Corridor& corr
   for (int round = 0; repair == GapRepair::on && round < kRepairRounds && spatial.gap_free == Certainty::no; ++round) {
     // Each gap gets the shorter of two repairs: the traversal end it lies
     // beyond reaches further, or a spur from the leg beside it (a sliver
-    // beside a lane). On random a witness 248 m beyond a traversal's end,
-    // 2 m beside a lane, was repaired by a 250 m extension: certified 26.09
-    // m/s for a candidate the model put at 24.74.
+    // beside a lane). On random a witness 248 m beyond a traversal's end
+    // was repaired by a 250 m extension, out and back (certified 26.09 m/s
+    // for a candidate the model put at 24.74); a spur of 21 m reaches it.
     std::vector<Point2> beyond_ends, beside_legs;
     for (const auto& gap : spatial.gaps) {
       const auto end = nearest_traversal_end(plan, scenario.f, gap.witness);
