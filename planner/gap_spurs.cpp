@@ -126,16 +126,31 @@ void split_with_spurs(const L& leg, std::vector<Spur> spurs, LegRole role, std::
   }
 }
 
-/// The spur toward x and the leg it leaves, when one qualifies.
-std::optional<std::pair<std::size_t, Spur>> spur_of(const Plan& plan, const Rational& f, const Point2& x, const Rational& margin) {
+/// How far along `leg` its parameter `at` lies, metres.
+double along_of(const LineLeg& leg, double at) { return at * std::sqrt(to_double(squared_length(leg.to - leg.from))); }
+double along_of(const ArcLeg& leg, double at) { return at * std::sqrt(to_double(squared_length(leg.from - leg.center))); }
+
+/// The spur toward x and the leg it leaves, when one qualifies: from the
+/// nearest leg, or the nearest whose foot `allowed` admits.
+std::optional<std::pair<std::size_t, Spur>> spur_of(const Plan& plan, const Rational& f, const Point2& x, const Rational& margin,
+                                                    const SpurAllowed* allowed = nullptr) {
   const double half = to_double(f) / 2, most = to_double(f) / 4;
   std::optional<std::size_t> best;
   Foot nearest;
   for (std::size_t i = 0; i < plan.legs.size(); ++i) {
     std::optional<Foot> foot;
-    if (const auto* line = std::get_if<LineLeg>(&plan.legs[i])) foot = foot_on(*line, x, half - to_double(margin));
-    if (const auto* arc = std::get_if<ArcLeg>(&plan.legs[i])) foot = foot_on(*arc, x);
-    if (foot && (!best || foot->distance < nearest.distance)) best = i, nearest = *foot;
+    double along = 0;
+    if (const auto* line = std::get_if<LineLeg>(&plan.legs[i])) {
+      foot = foot_on(*line, x, half - to_double(margin));
+      if (foot) along = along_of(*line, foot->at);
+    }
+    if (const auto* arc = std::get_if<ArcLeg>(&plan.legs[i])) {
+      foot = foot_on(*arc, x);
+      if (foot) along = along_of(*arc, foot->at);
+    }
+    if (!foot || foot->distance > half + most || (best && foot->distance >= nearest.distance)) continue;
+    if (allowed && !(*allowed)(i, along, std::max(0.0, foot->distance - half) + to_double(margin))) continue;
+    best = i, nearest = *foot;
   }
   if (!best || nearest.distance > half + most || nearest.distance <= 0) return std::nullopt;
   Point2 p;
@@ -166,16 +181,10 @@ std::optional<Rational> spur_reach(const Plan& plan, const Rational& f, const Po
   return std::nullopt;
 }
 
-Plan add_spurs_toward(const Plan& plan, const Rational& f, const std::vector<Point2>& points, const Rational& margin) {
-  std::vector<std::vector<Spur>> spurs(plan.legs.size());
-  bool any = false;
-  for (const Point2& x : points) {
-    if (const auto spur = spur_of(plan, f, x, margin)) {
-      spurs[spur->first].push_back(spur->second);
-      any = true;
-    }
-  }
-  if (!any) return plan;
+namespace {
+
+/// The plan with spurs[i] flown from leg i.
+Plan with_spurs(const Plan& plan, const std::vector<std::vector<Spur>>& spurs) {
   Plan out = plan;
   out.legs.clear();
   out.roles.clear();
@@ -192,6 +201,29 @@ Plan add_spurs_toward(const Plan& plan, const Rational& f, const std::vector<Poi
   }
   if (plan.roles.empty()) out.roles.clear();
   return out;
+}
+
+}  // namespace
+
+Plan add_spurs_toward(const Plan& plan, const Rational& f, const std::vector<Point2>& points, const Rational& margin) {
+  std::vector<std::vector<Spur>> spurs(plan.legs.size());
+  bool any = false;
+  for (const Point2& x : points) {
+    if (const auto spur = spur_of(plan, f, x, margin)) {
+      spurs[spur->first].push_back(spur->second);
+      any = true;
+    }
+  }
+  return any ? with_spurs(plan, spurs) : plan;
+}
+
+std::optional<Plan> add_spur_toward(const Plan& plan, const Rational& f, const Point2& point, const Rational& margin,
+                                    const SpurAllowed& allowed) {
+  const auto spur = spur_of(plan, f, point, margin, &allowed);
+  if (!spur) return std::nullopt;
+  std::vector<std::vector<Spur>> spurs(plan.legs.size());
+  spurs[spur->first].push_back(spur->second);
+  return with_spurs(plan, spurs);
 }
 
 }  // namespace clm

@@ -10,6 +10,7 @@
 
 #include "planner/plan.h"
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -32,5 +33,17 @@ Plan add_spurs_toward(const Plan& plan, const Rational& f, const std::vector<Poi
 /// The length of the spur add_spurs_toward would fly toward `point` (one
 /// way), if any.
 std::optional<Rational> spur_reach(const Plan& plan, const Rational& f, const Point2& point, const Rational& margin);
+
+/// Which legs a spur toward a late point may leave from: called with a
+/// leg's index, the distance along it to the spur's foot and the spur's
+/// length one way (metres, doubles), it says whether the spur's tip would
+/// be there in time.
+using SpurAllowed = std::function<bool(std::size_t leg, double along, double reach)>;
+
+/// The plan with one spur toward `point` (the spur add_spurs_toward would
+/// fly), from the nearest leg among those whose foot `allowed` admits;
+/// nullopt when none passes within f / 2 + f / 4 of it.
+std::optional<Plan> add_spur_toward(const Plan& plan, const Rational& f, const Point2& point, const Rational& margin,
+                                    const SpurAllowed& allowed);
 
 }  // namespace clm

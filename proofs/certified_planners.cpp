@@ -4,10 +4,12 @@
 #include "planner/clm_certified_planner.h"
 #include "planner/gap_spurs.h"
 #include "planner/plan_search.h"
+#include "planner/timeline.h"
 #include "planner/team_planner.h"
 #include "planner/team_search.h"
 #include "proofs/spatial_verifier.h"
 #include "proofs/min_speed.h"
+#include "proofs/temporal_verifier.h"
 
 #include <algorithm>
 #include <array>
@@ -70,6 +72,7 @@ SpatialResult verify_with_repairs(const Scenario& scenario, const Corridor& corr
 /// which it is complete, bracketed; the bracket's upper end is certified.
 struct SpeedVerdict {
   std::optional<Rational> complete_at;
+  Rational fails_at;  ///< the bracket's lower end, when complete_at is set
   std::string reason;
   bool holds() const { return complete_at.has_value(); }
 };
@@ -92,6 +95,7 @@ SpeedVerdict speed_verdict(const Scenario& scenario, const Corridor& corridor, c
     return out;
   }
   out.complete_at = r.bracket->hi;
+  out.fails_at = r.bracket->lo;
   return out;
 }
 
@@ -156,7 +160,106 @@ const PlanCandidate* find_origin(const PlanSearchResult& search, const std::stri
   return nullptr;
 }
 
+/// Late spurs (lower_by_late_spurs): most verifications one plan gets, most
+/// failed ones in a row, the effort spent on each earliest failure (a late
+/// region of r200's plan took 77 s to narrow at the default 20000 cells),
+/// and the first step below a speed it holds at.
+constexpr int kLateSpurVerifications = 12;
+constexpr int kLateSpurMisses = 6;
+constexpr std::size_t kLateSpurFailureEvaluations = 2000;
+const Rational kLateSpurStep{1, 10};
+
+/// The first failure of a plan at speed v, found exactly, or nothing when
+/// the plan is complete there (or the verdict is undecided: `complete`).
+struct FailureAt {
+  bool complete = false;
+  std::optional<FailureWitness> failure;
+};
+
+FailureAt failure_at(const Scenario& scenario, const Corridor& corridor, const Plan& plan, const Rational& v,
+                     const CertifiedPlanningOptions& options) {
+  Scenario at = scenario;
+  at.v_uav = v;
+  const SpatialResult spatial = verify_spatial(corridor, plan, scenario.f);
+  if (spatial.gap_free != Certainty::yes) return {};
+  // The earliest failure narrowed, the coverage enclosure not.
+  TemporalOptions temporal;
+  temporal.tolerance_percent = 100;
+  temporal.max_failure_evaluations = kLateSpurFailureEvaluations;
+  temporal.workers = options.workers;
+  const TemporalResult r = verify_temporal(corridor, plan, at, spatial, temporal);
+  return FailureAt{r.status == TemporalStatus::complete, r.status == TemporalStatus::failed ? r.first_failure : std::nullopt};
+}
+
+/// lower_by_late_spurs (certified_planners.h) on a plan whose verdict is
+/// known; improves both in place.
+void add_late_spurs(const Scenario& scenario, const Corridor& corridor, Plan& plan, SpeedVerdict& verdict,
+                    const CertifiedPlanningOptions& options) {
+  if (!verdict.complete_at) return;
+  Plan trial = plan;
+  std::optional<Plan> held;
+  Rational target = verdict.fails_at, held_at, step = kLateSpurStep;
+  // The last spur: the plan before it, its point and margin. A late region
+  // along an edge moves its earliest point only by the margin each spur
+  // (2 m on r1000), so a witness that reappears near the last one gets that
+  // spur again, with twice the margin, instead of one more beside it.
+  std::optional<Plan> before_last;
+  Point2 last_point;
+  Rational margin = repair_margin(scenario);
+  for (int k = 0, misses = 0; k < kLateSpurVerifications && misses < kLateSpurMisses && target > 0; ++k) {
+    const FailureAt r = failure_at(scenario, corridor, trial, target, options);
+    misses = r.complete ? 0 : misses + 1;
+    if (r.complete) {
+      held = trial;
+      held_at = target;
+      target -= step;  // the steps double: 0.1, 0.2, 0.4, ... m/s
+      step *= 2;
+      before_last.reset();
+      continue;
+    }
+    if (!r.failure) break;
+    const Point2& x = r.failure->witness;
+    const bool again = before_last && squared_length(x - last_point) * 16 < scenario.f * scenario.f && margin * 2 <= scenario.f / 2;
+    if (again) {
+      trial = *before_last;
+      margin *= 2;
+    } else {
+      before_last = trial;
+      margin = repair_margin(scenario);
+    }
+    last_point = x;
+    Scenario at = scenario;
+    at.v_uav = target;
+    const UavTimeline timeline = uav_timeline(trial, at);
+    const double v = target.convert_to<double>(), due = r.failure->time.lo_rational().convert_to<double>();
+    const SpurAllowed in_time = [&](std::size_t leg, double along, double reach) {
+      return timeline.legs[leg].start.hi_rational().convert_to<double>() + (along + reach) / v <= due;
+    };
+    auto next = add_spur_toward(trial, scenario.f, x, margin, in_time);
+    if (!next) break;
+    trial = std::move(*next);
+  }
+  if (!held) return;
+  const SpatialResult spatial = verify_spatial(corridor, *held, scenario.f);
+  const SpeedVerdict v = speed_verdict(scenario, corridor, *held, spatial, held_at.convert_to<double>(), options);
+  if (!v.complete_at || *v.complete_at >= *verdict.complete_at) return;
+  plan = std::move(*held);
+  verdict = v;
+}
+
 }  // namespace
+
+std::optional<LateSpurResult> lower_by_late_spurs(const Scenario& scenario, const Plan& plan, const SpeedBracket& bracket,
+                                                  const CertifiedPlanningOptions& options) {
+  const Corridor corridor(scenario.path, scenario.w);
+  Plan out = plan;
+  SpeedVerdict verdict;
+  verdict.complete_at = bracket.hi;
+  verdict.fails_at = bracket.lo;
+  add_late_spurs(scenario, corridor, out, verdict, options);
+  if (*verdict.complete_at >= bracket.hi) return std::nullopt;
+  return LateSpurResult{std::move(out), SpeedBracket{verdict.fails_at, *verdict.complete_at}};
+}
 
 Plan LeastSpeedPlanner::plan(const Scenario& scenario) const {
   const Corridor corridor(scenario.path, scenario.w);
@@ -207,6 +310,15 @@ Plan LeastSpeedPlanner::plan(const Scenario& scenario) const {
     }
   }
 
+  std::string late_text;
+  if (best) {
+    const Rational before = *best_verdict.complete_at;
+    add_late_spurs(scenario, corridor, *best, best_verdict, options_);
+    if (*best_verdict.complete_at < before) {
+      late_text = "; spurs toward the points it mapped late took the best from " + decimal(before) + " to " +
+                  decimal(*best_verdict.complete_at) + " m/s";
+    }
+  }
   const bool searched = !search.candidates.empty();
   const bool wins = best && (!base_verdict.complete_at || *best_verdict.complete_at < *base_verdict.complete_at);
   Plan out = wins ? *best : base;
@@ -214,7 +326,7 @@ Plan LeastSpeedPlanner::plan(const Scenario& scenario) const {
   PlanClaims& claims = out.claims;
   claims.objective = "least UAV speed at which the plan is complete (m/s), certified to within " +
                      to_exact_string(options_.speed_tolerance) + " m/s";
-  claims.searched = searched ? search.summary.family + "; " + std::to_string(verified) + " candidates verified exactly"
+  claims.searched = searched ? search.summary.family + "; " + std::to_string(verified) + " candidates verified exactly" + late_text
                              : "nothing (the search plans for horizon \"full\" only)";
   const std::string base_text =
       base_verdict.complete_at ? "clm-certified complete at " + decimal(*base_verdict.complete_at) + " m/s"

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <tuple>
+
 namespace clm {
 namespace {
 
@@ -125,6 +127,44 @@ TEST(GapSpurs, LeaveAFarPointAlone) {
   const Plan plan = plan_of({LineLeg{{50, 50}, {150, 50}}});
   const Plan out = add_spurs_toward(plan, f, {Point2{100, -30}}, f / 50);
   EXPECT_EQ(out.legs, plan.legs);
+}
+
+// A late point between two lanes gets its spur from the nearest leg the
+// caller admits (one the UAV reaches in time): here a point 55 m above the
+// lower lane and 45 m below the upper one, 5 m beyond the upper lane's half
+// footprint and 5 m beyond the lower's.
+TEST(GapSpurs, TakeTheNearestAdmittedLegForALatePoint) {
+  const Rational f = 100, margin = f / 50;
+  const Plan plan = plan_of({LineLeg{{0, 0}, {200, 0}}, LineLeg{{200, 0}, {200, 110}}, LineLeg{{200, 110}, {0, 110}}});
+  const Point2 x{100, 55};
+  const SpurAllowed any = [](std::size_t, double, double) { return true; };
+  const auto first = add_spur_toward(plan, f, x, margin, any);
+  ASSERT_TRUE(first);
+  // Both lanes are 55 m away: the first one found (the lower) takes it, at
+  // its foot, 100 m along, along its normal, 5 + 2 m long.
+  const auto& up = std::get<LineLeg>(first->legs[1]);
+  EXPECT_EQ(up, (LineLeg{{100, 0}, {100, 7}}));
+  EXPECT_EQ(std::get<LineLeg>(first->legs[2]), (LineLeg{{100, 7}, {100, 0}}));
+  // The caller is asked about each leg within reach (not the step, 100 m
+  // away), told where the foot lies along it and how long the spur is;
+  // refusing the lower lane leaves the spur to the upper one.
+  std::vector<std::tuple<std::size_t, double, double>> asked;
+  const SpurAllowed not_first = [&](std::size_t leg, double along, double reach) {
+    asked.emplace_back(leg, along, reach);
+    return leg != 0;
+  };
+  const auto second = add_spur_toward(plan, f, x, margin, not_first);
+  ASSERT_TRUE(second);
+  ASSERT_EQ(asked.size(), 2u);
+  EXPECT_EQ(std::get<0>(asked[0]), 0u);
+  EXPECT_DOUBLE_EQ(std::get<1>(asked[0]), 100);
+  EXPECT_DOUBLE_EQ(std::get<2>(asked[0]), 7);
+  EXPECT_EQ(std::get<0>(asked[1]), 2u);
+  EXPECT_DOUBLE_EQ(std::get<1>(asked[1]), 100);
+  EXPECT_EQ(second->legs.size(), 6u);
+  EXPECT_EQ(std::get<LineLeg>(second->legs[3]), (LineLeg{{100, 110}, {100, 103}}));
+  // Refusing both: no spur.
+  EXPECT_FALSE(add_spur_toward(plan, f, x, margin, [](std::size_t, double, double) { return false; }));
 }
 
 }  // namespace

@@ -347,5 +347,42 @@ TEST_F(CertifiedPlanners, AFalseClaimIsFoundOut) {
   EXPECT_FALSE(certified_complete_at(sc, lying, *lying.claims.complete_at));
 }
 
+// Late spurs (lower_by_late_spurs). A straight corridor 200 m wide, f =
+// 100, v_gv = 5 (t0 = 20 s): traversals at x = 50, 155 and 250, so the
+// strip 100 < x < 105 below the path is left to a last leg back along y =
+// -50, which maps its point x when its square's front reaches it, after
+// 800 - x m of flight, while x expires at 20 + x / 5 s: the plan is complete
+// from sup (800 - x) / (20 + x / 5) = 700 / 40 = 17.5 m/s exactly (every
+// other point is mapped by 500 m, before 61 s: 8.2 m/s). Spurs from the
+// first traversal, flown in its first seconds, map the strip in time; the
+// returned plan is then verified again here.
+TEST(CertifiedPlannersTest, LateSpursMapAStripInTimeThatOnlyTheLastLegMapsLate) {
+  const Path path({0, 0}, {1, 0}, {LinePiece{300}});
+  const Scenario sc{"strip", path, 200, 100, 5, 20};
+  Plan plan;
+  const std::vector<Point2> corners = {{50, -50}, {50, 50}, {155, 50}, {155, -50}, {250, -50}, {250, 50}, {250, -50}, {50, -50}};
+  for (std::size_t i = 0; i + 1 < corners.size(); ++i) plan.legs.push_back(LineLeg{corners[i], corners[i + 1]});
+  plan.start = corners.front();
+  const Corridor corridor(sc.path, sc.w);
+  const SpatialResult spatial = verify_spatial(corridor, plan, sc.f);
+  ASSERT_EQ(spatial.gap_free, Certainty::yes);
+  const MinSpeedResult before = min_speed(corridor, plan, sc, spatial, SpeedCriterion::complete, Rational(1, 20));
+  ASSERT_TRUE(before.bracket) << before.reason;
+  EXPECT_LT(before.bracket->lo, Rational(35, 2));
+  EXPECT_GE(before.bracket->hi, Rational(35, 2));
+  const auto after = lower_by_late_spurs(sc, plan, *before.bracket);
+  ASSERT_TRUE(after.has_value());
+  EXPECT_LT(after->bracket.hi, 10);
+  EXPECT_GT(after->plan.legs.size(), plan.legs.size());
+  EXPECT_TRUE(certified_complete_at(sc, after->plan, after->bracket.hi));
+  EXPECT_FALSE(certified_complete_at(sc, after->plan, after->bracket.lo));
+  // Every leg of the plan is still flown, in order, with spurs between.
+  std::size_t next = 0;
+  for (const auto& leg : after->plan.legs) {
+    if (next < plan.legs.size() && std::get<LineLeg>(leg).to == std::get<LineLeg>(plan.legs[next]).to) ++next;
+  }
+  EXPECT_EQ(next, plan.legs.size());
+}
+
 }  // namespace
 }  // namespace clm
