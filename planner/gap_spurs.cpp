@@ -217,6 +217,12 @@ Plan add_spurs_toward(const Plan& plan, const Rational& f, const std::vector<Poi
   return any ? with_spurs(plan, spurs) : plan;
 }
 
+std::optional<Rational> spur_reach(const Plan& plan, const Rational& f, const Point2& point, const Rational& margin,
+                                   const SpurAllowed& allowed) {
+  if (const auto spur = spur_of(plan, f, point, margin, &allowed)) return spur->second.reach;
+  return std::nullopt;
+}
+
 std::optional<Plan> add_spur_toward(const Plan& plan, const Rational& f, const Point2& point, const Rational& margin,
                                     const SpurAllowed& allowed) {
   const auto spur = spur_of(plan, f, point, margin, &allowed);

@@ -45,5 +45,8 @@ using SpurAllowed = std::function<bool(std::size_t leg, double along, double rea
 /// nullopt when none passes within f / 2 + f / 4 of it.
 std::optional<Plan> add_spur_toward(const Plan& plan, const Rational& f, const Point2& point, const Rational& margin,
                                     const SpurAllowed& allowed);
+/// The length of that spur (one way), if any.
+std::optional<Rational> spur_reach(const Plan& plan, const Rational& f, const Point2& point, const Rational& margin,
+                                   const SpurAllowed& allowed);
 
 }  // namespace clm

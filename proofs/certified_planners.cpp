@@ -165,7 +165,7 @@ const PlanCandidate* find_origin(const PlanSearchResult& search, const std::stri
 /// region of r200's plan took 77 s to narrow at the default 20000 cells),
 /// and the first step below a speed it holds at.
 constexpr int kLateSpurVerifications = 12;
-constexpr int kLateSpurMisses = 6;
+constexpr int kLateSpurMisses = 8;
 constexpr std::size_t kLateSpurFailureEvaluations = 2000;
 const Rational kLateSpurStep{1, 10};
 
@@ -176,83 +176,116 @@ struct FailureAt {
   std::optional<FailureWitness> failure;
 };
 
-FailureAt failure_at(const Scenario& scenario, const Corridor& corridor, const Plan& plan, const Rational& v,
+FailureAt failure_at(const Scenario& scenario, const Corridor& corridor, const TeamPlan& team, const Rational& v,
                      const CertifiedPlanningOptions& options) {
   Scenario at = scenario;
   at.v_uav = v;
-  const SpatialResult spatial = verify_spatial(corridor, plan, scenario.f);
+  const SpatialResult spatial = verify_spatial(corridor, team, scenario.f);
   if (spatial.gap_free != Certainty::yes) return {};
   // The earliest failure narrowed, the coverage enclosure not.
   TemporalOptions temporal;
   temporal.tolerance_percent = 100;
   temporal.max_failure_evaluations = kLateSpurFailureEvaluations;
   temporal.workers = options.workers;
-  const TemporalResult r = verify_temporal(corridor, plan, at, spatial, temporal);
+  const TemporalResult r = verify_temporal(corridor, team, at, spatial, temporal);
   return FailureAt{r.status == TemporalStatus::complete, r.status == TemporalStatus::failed ? r.first_failure : std::nullopt};
 }
 
-/// lower_by_late_spurs (certified_planners.h) on a plan whose verdict is
-/// known; improves both in place.
-void add_late_spurs(const Scenario& scenario, const Corridor& corridor, Plan& plan, SpeedVerdict& verdict,
+/// The team with one spur toward a late point x, from the UAV and leg
+/// whose spur is shortest among those whose tip the UAV reaches by `due`
+/// at speed v; nullopt when none qualifies.
+std::optional<TeamPlan> with_late_spur(const Scenario& scenario, const TeamPlan& team, const Point2& x, const Rational& margin,
+                                       const Rational& v, double due) {
+  Scenario at = scenario;
+  at.v_uav = v;
+  const double speed = v.convert_to<double>();
+  std::optional<std::size_t> best;
+  Rational shortest;
+  std::vector<UavTimeline> timelines;
+  for (std::size_t u = 0; u < team.size(); ++u) timelines.push_back(uav_timeline(team.uavs[u], at));
+  const auto in_time = [&](std::size_t u) -> SpurAllowed {
+    return [&, u](std::size_t leg, double along, double reach) {
+      return timelines[u].legs[leg].start.hi_rational().convert_to<double>() + (along + reach) / speed <= due;
+    };
+  };
+  for (std::size_t u = 0; u < team.size(); ++u) {
+    const auto reach = spur_reach(team.uavs[u], scenario.f, x, margin, in_time(u));
+    if (reach && (!best || *reach < shortest)) best = u, shortest = *reach;
+  }
+  if (!best) return std::nullopt;
+  TeamPlan out = team;
+  out.uavs[*best] = *add_spur_toward(team.uavs[*best], scenario.f, x, margin, in_time(*best));
+  return out;
+}
+
+/// lower_by_late_spurs (certified_planners.h) on a plan or team whose
+/// verdict is known; improves both in place.
+void add_late_spurs(const Scenario& scenario, const Corridor& corridor, TeamPlan& team, SpeedVerdict& verdict,
                     const CertifiedPlanningOptions& options) {
   if (!verdict.complete_at) return;
-  Plan trial = plan;
-  std::optional<Plan> held;
+  // The spurs since the last plan that held (`base`): each late point, its
+  // margin and when it expires. A late strip moves its earliest point only
+  // by the margin each spur (2 m on r1000), so a witness within f/4 of an
+  // earlier one doubles that spur's margin instead of adding one beside it.
+  struct LateSpur {
+    Point2 point;
+    Rational margin;
+    double due;
+  };
+  std::vector<LateSpur> spurs;
+  TeamPlan base = team, trial = team;
+  std::optional<TeamPlan> held;
   Rational target = verdict.fails_at, held_at, step = kLateSpurStep;
-  // The last spur: the plan before it, its point and margin. A late region
-  // along an edge moves its earliest point only by the margin each spur
-  // (2 m on r1000), so a witness that reappears near the last one gets that
-  // spur again, with twice the margin, instead of one more beside it.
-  std::optional<Plan> before_last;
-  Point2 last_point;
-  Rational margin = repair_margin(scenario);
   for (int k = 0, misses = 0; k < kLateSpurVerifications && misses < kLateSpurMisses && target > 0; ++k) {
     const FailureAt r = failure_at(scenario, corridor, trial, target, options);
     misses = r.complete ? 0 : misses + 1;
     if (r.complete) {
-      held = trial;
+      held = base = trial;
       held_at = target;
+      spurs.clear();
       target -= step;  // the steps double: 0.1, 0.2, 0.4, ... m/s
       step *= 2;
-      before_last.reset();
       continue;
     }
     if (!r.failure) break;
     const Point2& x = r.failure->witness;
-    const bool again = before_last && squared_length(x - last_point) * 16 < scenario.f * scenario.f && margin * 2 <= scenario.f / 2;
-    if (again) {
-      trial = *before_last;
-      margin *= 2;
+    const auto near = std::find_if(spurs.begin(), spurs.end(), [&](const LateSpur& s) {
+      return squared_length(x - s.point) * 16 < scenario.f * scenario.f && s.margin * 2 <= scenario.f / 2;
+    });
+    if (near != spurs.end()) {
+      near->margin *= 2;
     } else {
-      before_last = trial;
-      margin = repair_margin(scenario);
+      spurs.push_back({x, repair_margin(scenario), r.failure->time.lo_rational().convert_to<double>()});
     }
-    last_point = x;
-    Scenario at = scenario;
-    at.v_uav = target;
-    const UavTimeline timeline = uav_timeline(trial, at);
-    const double v = target.convert_to<double>(), due = r.failure->time.lo_rational().convert_to<double>();
-    const SpurAllowed in_time = [&](std::size_t leg, double along, double reach) {
-      return timeline.legs[leg].start.hi_rational().convert_to<double>() + (along + reach) / v <= due;
-    };
-    auto next = add_spur_toward(trial, scenario.f, x, margin, in_time);
-    if (!next) break;
-    trial = std::move(*next);
+    TeamPlan next = base;
+    for (const auto& spur : spurs) {
+      if (auto with = with_late_spur(scenario, next, spur.point, spur.margin, target, spur.due)) next = std::move(*with);
+    }
+    if (next == trial) break;  // no spur reaches the point in time
+    trial = std::move(next);
   }
   if (!held) return;
   const SpatialResult spatial = verify_spatial(corridor, *held, scenario.f);
   const SpeedVerdict v = speed_verdict(scenario, corridor, *held, spatial, held_at.convert_to<double>(), options);
   if (!v.complete_at || *v.complete_at >= *verdict.complete_at) return;
-  plan = std::move(*held);
+  team = std::move(*held);
   verdict = v;
+}
+
+/// The same for one UAV's plan.
+void add_late_spurs(const Scenario& scenario, const Corridor& corridor, Plan& plan, SpeedVerdict& verdict,
+                    const CertifiedPlanningOptions& options) {
+  TeamPlan team(plan);
+  add_late_spurs(scenario, corridor, team, verdict, options);
+  plan = std::move(team.uavs.front());
 }
 
 }  // namespace
 
-std::optional<LateSpurResult> lower_by_late_spurs(const Scenario& scenario, const Plan& plan, const SpeedBracket& bracket,
+std::optional<LateSpurResult> lower_by_late_spurs(const Scenario& scenario, const TeamPlan& team, const SpeedBracket& bracket,
                                                   const CertifiedPlanningOptions& options) {
   const Corridor corridor(scenario.path, scenario.w);
-  Plan out = plan;
+  TeamPlan out = team;
   SpeedVerdict verdict;
   verdict.complete_at = bracket.hi;
   verdict.fails_at = bracket.lo;
@@ -550,14 +583,24 @@ TeamPlan LeastSpeedPlanner::plan_team(const Scenario& scenario) const {
       [](const TeamCandidate& c, const SpeedVerdict& best) { return c.estimated_speed < best.complete_at->convert_to<double>(); },
       [](const SpeedVerdict& a, const SpeedVerdict& b) { return *a.complete_at < *b.complete_at; });
   TeamPlan out = choice.best ? choice.best->team : search.candidates.front().team;
+  SpeedVerdict verdict = choice.verdict;
+  std::string late_text;
+  if (choice.best) {
+    const Rational before = *verdict.complete_at;
+    add_late_spurs(scenario, corridor, out, verdict, options_);
+    if (*verdict.complete_at < before) {
+      late_text = "; spurs toward the points it mapped late took the best from " + decimal(before) + " to " +
+                  decimal(*verdict.complete_at) + " m/s";
+    }
+  }
   out.planner = name();
   PlanClaims& claims = out.claims;
   claims.objective = "least common UAV speed at which the team is complete (m/s), certified to within " +
                      to_exact_string(options_.speed_tolerance) + " m/s";
-  claims.searched = search.family + "; " + std::to_string(choice.verified) + " candidates verified exactly";
+  claims.searched = search.family + "; " + std::to_string(choice.verified) + " candidates verified exactly" + late_text;
   if (choice.best) {
-    claims.complete_at = choice.verdict.complete_at;
-    claims.best = choice.best->origin + ": complete at " + decimal(*choice.verdict.complete_at) + " m/s (certified)";
+    claims.complete_at = verdict.complete_at;
+    claims.best = choice.best->origin + ": complete at " + decimal(*verdict.complete_at) + " m/s (certified)";
   } else {
     claims.fallback = "no candidate was certified complete (" + choice.rejected + "); the model's best is returned uncertified";
   }

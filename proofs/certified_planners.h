@@ -78,29 +78,32 @@ class MaxCoveragePlanner : public CertifiedSearchPlanner {
   TeamPlan plan_team(const Scenario& scenario) const override;
 };
 
-/// A plan with spurs toward the points it maps late, and its bracket.
+/// A plan (or team) with spurs toward the points it maps late, and its
+/// bracket.
 struct LateSpurResult {
-  Plan plan;
+  TeamPlan team;
   SpeedBracket bracket;
 };
 
-/// Spurs toward the points a one-UAV plan maps late just below its
-/// certified bracket (complete at bracket.hi, failing at bracket.lo); what
-/// least-speed does with its best plan. At a target speed, first bracket.lo,
-/// the exact verifier's earliest late point gets a spur (planner/gap_spurs.h)
-/// from the nearest leg whose spur tip the UAV reaches before the point
-/// expires, and the plan is verified there again; a witness that reappears
-/// within f/4 of the last one gets that spur again with twice the margin
-/// (from f/50 up to f/2: a late strip along an edge moves its earliest point
-/// only by the margin). Once the plan holds, the target drops by 0.1, 0.2,
-/// 0.4, ... m/s; at most 12 verifications, 6 failed ones in a row. On worst_alternating_chord a
-/// 0.001 m^2 sliver of the outer edge at the first junction, which only the
-/// second traversal's end square maps, 0.1 s late, bound the plan at 25.66
-/// m/s; spurs from the first traversal take it to 24.76. The last plan that
-/// held is bracketed again (to options.speed_tolerance); nullopt unless its
-/// certified speed is below bracket.hi. Choices are made in doubles, every
-/// verdict is exact. `plan` must be gap-free.
-std::optional<LateSpurResult> lower_by_late_spurs(const Scenario& scenario, const Plan& plan, const SpeedBracket& bracket,
+/// Spurs toward the points a plan (one UAV, or a team) maps late just
+/// below its certified bracket (complete at bracket.hi, failing at
+/// bracket.lo); what least-speed does with its best plan or team. At a
+/// target speed, first bracket.lo, the exact verifier's earliest late point
+/// gets a spur (planner/gap_spurs.h) from the nearest leg whose spur tip the
+/// UAV reaches before the point expires (in a team, the shortest such spur
+/// of any UAV), and the plan is verified there again. A witness within f/4
+/// of an earlier one (since the plan last held) doubles that spur's margin
+/// instead, from f/50 up to f/2: a late strip along an edge moves its
+/// earliest point only by the margin. Once the plan holds, the target drops
+/// by 0.1, 0.2, 0.4, ... m/s; at most 12 verifications, 8 failed ones in a
+/// row. On worst_alternating_chord a 0.001 m^2 sliver of the outer edge at
+/// the first junction, which only the second traversal's end square maps,
+/// 0.1 s late, bound the plan at 25.66 m/s; spurs from the first traversal
+/// take it to 24.76. The last plan that held is bracketed again (to
+/// options.speed_tolerance); nullopt unless its certified speed is below
+/// bracket.hi. Choices are made in doubles, every verdict is exact. The
+/// plan must be gap-free.
+std::optional<LateSpurResult> lower_by_late_spurs(const Scenario& scenario, const TeamPlan& team, const SpeedBracket& bracket,
                                                   const CertifiedPlanningOptions& options = {});
 
 /// A fixed team strategy's plan (clm, clm-certified, clm-balanced,

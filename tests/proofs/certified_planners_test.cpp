@@ -373,15 +373,50 @@ TEST(CertifiedPlannersTest, LateSpursMapAStripInTimeThatOnlyTheLastLegMapsLate) 
   const auto after = lower_by_late_spurs(sc, plan, *before.bracket);
   ASSERT_TRUE(after.has_value());
   EXPECT_LT(after->bracket.hi, 10);
-  EXPECT_GT(after->plan.legs.size(), plan.legs.size());
-  EXPECT_TRUE(certified_complete_at(sc, after->plan, after->bracket.hi));
-  EXPECT_FALSE(certified_complete_at(sc, after->plan, after->bracket.lo));
+  ASSERT_EQ(after->team.size(), 1u);
+  const Plan& spurred = after->team.uavs.front();
+  EXPECT_GT(spurred.legs.size(), plan.legs.size());
+  EXPECT_TRUE(certified_complete_at(sc, spurred, after->bracket.hi));
+  EXPECT_FALSE(certified_complete_at(sc, spurred, after->bracket.lo));
   // Every leg of the plan is still flown, in order, with spurs between.
   std::size_t next = 0;
-  for (const auto& leg : after->plan.legs) {
+  for (const auto& leg : spurred.legs) {
     if (next < plan.legs.size() && std::get<LineLeg>(leg).to == std::get<LineLeg>(plan.legs[next]).to) ++next;
   }
   EXPECT_EQ(next, plan.legs.size());
+}
+
+// The same strip in a team of two, whose second UAV flies a short leg far
+// from it (y = 50, 280 < x < 300): the spurs go to the first UAV, the
+// second's leg stays as it was.
+TEST(CertifiedPlannersTest, LateSpursInATeamGoToTheUavThatPassesInTime) {
+  const Path path({0, 0}, {1, 0}, {LinePiece{300}});
+  Scenario sc{"strip", path, 200, 100, 5, 20};
+  sc.uavs = 2;
+  Plan first, second;
+  const std::vector<Point2> corners = {{50, -50}, {50, 50}, {155, 50}, {155, -50}, {250, -50}, {250, 50}, {250, -50}, {50, -50}};
+  for (std::size_t i = 0; i + 1 < corners.size(); ++i) first.legs.push_back(LineLeg{corners[i], corners[i + 1]});
+  first.start = corners.front();
+  second.legs.push_back(LineLeg{{300, 50}, {280, 50}});
+  second.start = {300, 50};
+  const TeamPlan team({first, second});
+  const Corridor corridor(sc.path, sc.w);
+  const SpatialResult spatial = verify_spatial(corridor, team, sc.f);
+  ASSERT_EQ(spatial.gap_free, Certainty::yes);
+  // The bracket [17.45, 18] of the closed form, certified here (a
+  // bisection would probe the tangent speed 17.5 itself, where the team's
+  // verdict is undecided only after its whole cell budget).
+  const SpeedBracket before{Rational(349, 20), 18};
+  ASSERT_TRUE(certified_complete_at(sc, team, before.hi));
+  ASSERT_FALSE(certified_complete_at(sc, team, before.lo));
+  const auto after = lower_by_late_spurs(sc, team, before);
+  ASSERT_TRUE(after.has_value());
+  EXPECT_LT(after->bracket.hi, 10);
+  ASSERT_EQ(after->team.size(), 2u);
+  EXPECT_GT(after->team.uavs[0].legs.size(), first.legs.size());
+  EXPECT_EQ(after->team.uavs[1].legs, second.legs);
+  EXPECT_TRUE(certified_complete_at(sc, after->team, after->bracket.hi));
+  EXPECT_FALSE(certified_complete_at(sc, after->team, after->bracket.lo));
 }
 
 }  // namespace
