@@ -219,10 +219,11 @@ std::optional<TeamPlan> with_late_spur(const Scenario& scenario, const TeamPlan&
 }
 
 /// lower_by_late_spurs (certified_planners.h) on a plan or team whose
-/// verdict is known; improves both in place.
-void add_late_spurs(const Scenario& scenario, const Corridor& corridor, TeamPlan& team, SpeedVerdict& verdict,
-                    const CertifiedPlanningOptions& options) {
-  if (!verdict.complete_at) return;
+/// verdict is known; improves both in place and says so for the plan
+/// file's `searched` ("" when nothing changed).
+std::string add_late_spurs(const Scenario& scenario, const Corridor& corridor, TeamPlan& team, SpeedVerdict& verdict,
+                           const CertifiedPlanningOptions& options) {
+  if (!verdict.complete_at) return {};
   // The spurs since the last plan that held (`base`): each late point, its
   // margin and when it expires. A late strip moves its earliest point only
   // by the margin each spur (2 m on r1000), so a witness within f/4 of an
@@ -264,20 +265,24 @@ void add_late_spurs(const Scenario& scenario, const Corridor& corridor, TeamPlan
     if (next == trial) break;  // no spur reaches the point in time
     trial = std::move(next);
   }
-  if (!held) return;
+  if (!held) return {};
   const SpatialResult spatial = verify_spatial(corridor, *held, scenario.f);
   const SpeedVerdict v = speed_verdict(scenario, corridor, *held, spatial, held_at.convert_to<double>(), options);
-  if (!v.complete_at || *v.complete_at >= *verdict.complete_at) return;
+  if (!v.complete_at || *v.complete_at >= *verdict.complete_at) return {};
+  const std::string text = "; spurs toward the points it mapped late took the best from " + decimal(*verdict.complete_at) +
+                           " to " + decimal(*v.complete_at) + " m/s";
   team = std::move(*held);
   verdict = v;
+  return text;
 }
 
 /// The same for one UAV's plan.
-void add_late_spurs(const Scenario& scenario, const Corridor& corridor, Plan& plan, SpeedVerdict& verdict,
-                    const CertifiedPlanningOptions& options) {
+std::string add_late_spurs(const Scenario& scenario, const Corridor& corridor, Plan& plan, SpeedVerdict& verdict,
+                           const CertifiedPlanningOptions& options) {
   TeamPlan team(plan);
-  add_late_spurs(scenario, corridor, team, verdict, options);
+  std::string text = add_late_spurs(scenario, corridor, team, verdict, options);
   plan = std::move(team.uavs.front());
+  return text;
 }
 
 }  // namespace
@@ -343,15 +348,7 @@ Plan LeastSpeedPlanner::plan(const Scenario& scenario) const {
     }
   }
 
-  std::string late_text;
-  if (best) {
-    const Rational before = *best_verdict.complete_at;
-    add_late_spurs(scenario, corridor, *best, best_verdict, options_);
-    if (*best_verdict.complete_at < before) {
-      late_text = "; spurs toward the points it mapped late took the best from " + decimal(before) + " to " +
-                  decimal(*best_verdict.complete_at) + " m/s";
-    }
-  }
+  const std::string late_text = best ? add_late_spurs(scenario, corridor, *best, best_verdict, options_) : std::string();
   const bool searched = !search.candidates.empty();
   const bool wins = best && (!base_verdict.complete_at || *best_verdict.complete_at < *base_verdict.complete_at);
   Plan out = wins ? *best : base;
@@ -584,15 +581,7 @@ TeamPlan LeastSpeedPlanner::plan_team(const Scenario& scenario) const {
       [](const SpeedVerdict& a, const SpeedVerdict& b) { return *a.complete_at < *b.complete_at; });
   TeamPlan out = choice.best ? choice.best->team : search.candidates.front().team;
   SpeedVerdict verdict = choice.verdict;
-  std::string late_text;
-  if (choice.best) {
-    const Rational before = *verdict.complete_at;
-    add_late_spurs(scenario, corridor, out, verdict, options_);
-    if (*verdict.complete_at < before) {
-      late_text = "; spurs toward the points it mapped late took the best from " + decimal(before) + " to " +
-                  decimal(*verdict.complete_at) + " m/s";
-    }
-  }
+  const std::string late_text = choice.best ? add_late_spurs(scenario, corridor, out, verdict, options_) : std::string();
   out.planner = name();
   PlanClaims& claims = out.claims;
   claims.objective = "least common UAV speed at which the team is complete (m/s), certified to within " +
