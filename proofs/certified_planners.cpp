@@ -166,6 +166,9 @@ const PlanCandidate* find_origin(const PlanSearchResult& search, const std::stri
 /// and the first step below a speed it holds at.
 constexpr int kLateSpurVerifications = 12;
 constexpr int kLateSpurMisses = 8;
+/// ... once the plan has held at some target: on spiral the 8 failures
+/// after its one hold cost 40 s and held nowhere (planning 121 s).
+constexpr int kLateSpurMissesAfterHold = 5;
 constexpr std::size_t kLateSpurFailureEvaluations = 2000;
 const Rational kLateSpurStep{1, 10};
 
@@ -237,7 +240,8 @@ std::string add_late_spurs(const Scenario& scenario, const Corridor& corridor, T
   TeamPlan base = team, trial = team;
   std::optional<TeamPlan> held;
   Rational target = verdict.fails_at, held_at, step = kLateSpurStep;
-  for (int k = 0, misses = 0; k < kLateSpurVerifications && misses < kLateSpurMisses && target > 0; ++k) {
+  for (int k = 0, misses = 0; k < kLateSpurVerifications && misses < (held ? kLateSpurMissesAfterHold : kLateSpurMisses) && target > 0;
+       ++k) {
     const FailureAt r = failure_at(scenario, corridor, trial, target, options);
     misses = r.complete ? 0 : misses + 1;
     if (r.complete) {

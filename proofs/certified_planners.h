@@ -96,8 +96,9 @@ struct LateSpurResult {
 /// instead, from f/50 up to f/2: a late strip along an edge moves its
 /// earliest point only by the margin. Once the plan holds, the target drops
 /// by 0.1, 0.2, 0.4, ... m/s; at most 12 verifications, 8 failed ones in a
-/// row. On worst_alternating_chord a 0.001 m^2 sliver of the outer edge at
-/// the first junction, which only the second traversal's end square maps,
+/// row (5 once it has held). On worst_alternating_chord a 0.001 m^2 sliver
+/// of the outer edge at the first junction, which only the second
+/// traversal's end square maps,
 /// 0.1 s late, bound the plan at 25.66 m/s; spurs from the first traversal
 /// take it to 24.76. The last plan that held is bracketed again (to
 /// options.speed_tolerance); nullopt unless its certified speed is below
