@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <optional>
 
@@ -152,6 +153,14 @@ std::vector<approx::Route> comb_descent(const approx::CoverModel& model, const S
   return kept;
 }
 
+/// "f/25 (4 m)": a grid spacing as the fraction of f it is and in metres
+/// (worst_alternating_chord's f = 17 m read "0 m" when rounded to metres).
+std::string grid_text(double f, double fraction) {
+  char text[64];
+  std::snprintf(text, sizeof text, "f/%d (%.3g m)", static_cast<int>(std::lround(1 / fraction)), f * fraction);
+  return text;
+}
+
 /// Searches, re-ranks on the finer model and turns routes into exact plans.
 PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective objective, const std::string& name,
                             std::size_t workers) {
@@ -285,8 +294,8 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
                       ? "; on arcs, traversals joined by a transfer along an edge spaced by the chord inside the band it maps"
                       : "") +
       "), beam search of width " +
-      std::to_string(options.beam_width) + widths_text(wide) + " on a " + std::to_string(static_cast<int>(std::lround(f * kSearchSpacing))) +
-      " m sample grid, ranked on a " + std::to_string(static_cast<int>(std::lround(f * kRankingSpacing))) + " m grid";
+      std::to_string(options.beam_width) + widths_text(wide) + " on a sample grid of " + grid_text(f, kSearchSpacing) +
+      ", ranked on one of " + grid_text(f, kRankingSpacing);
   for (const auto& route : routes) {
     add_candidates(route.route, tight ? "route search, lane blocks" : "route search",
                    tight ? CandidateFamily::lane_blocks : CandidateFamily::plain);

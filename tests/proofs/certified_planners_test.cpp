@@ -109,6 +109,9 @@ TEST_F(CertifiedPlanners, LeastSpeedBeatsClmCertifiedOnATightCurve) {
   EXPECT_LE(ours, theirs) << "least-speed " << to_exact_string(ours) << " vs clm-certified " << to_exact_string(theirs);
   EXPECT_TRUE(least_speed_->claims.fallback.empty()) << least_speed_->claims.fallback;
   EXPECT_FALSE(least_speed_->claims.searched.empty());
+  // The model's grids as fractions of f and in metres (f = 17 m once read "0 m").
+  EXPECT_NE(least_speed_->claims.searched.find("sample grid of f/25 (4 m), ranked on one of f/50 (2 m)"), std::string::npos)
+      << least_speed_->claims.searched;
 }
 
 // The lane blocks (lanes along the curve flown forward and back) are what
