@@ -19,6 +19,14 @@ Certainty verdict(const Corridor& corridor, const TeamPlan& plan, Scenario scena
   return r.status == TemporalStatus::failed ? Certainty::no : Certainty::undecided;
 }
 
+/// Why no speed can make the plan complete ("" when some may): a gap
+/// stays a gap at every speed.
+std::string no_complete_speed(const SpatialResult& spatial, SpeedCriterion criterion) {
+  if (criterion != SpeedCriterion::complete || spatial.gap_free == Certainty::yes) return {};
+  return spatial.gap_free == Certainty::no ? "the plan has spatial gaps: no speed makes it complete"
+                                           : "spatial part undecided: " + spatial.reason;
+}
+
 /// Does q have a finite decimal expansion (denominator 2^a 5^b)?
 bool is_decimal(const Rational& q) {
   Integer d = boost::multiprecision::denominator(q);
@@ -46,11 +54,8 @@ MinSpeedResult min_speed(const Corridor& corridor, const TeamPlan& plan, const S
                          const SpatialResult& spatial, SpeedCriterion criterion, const Rational& tolerance,
                          const std::function<bool()>& stop) {
   MinSpeedResult out;
-  if (criterion == SpeedCriterion::complete && spatial.gap_free != Certainty::yes) {
-    out.reason = spatial.gap_free == Certainty::no ? "the plan has spatial gaps: no speed makes it complete"
-                                                   : "spatial part undecided: " + spatial.reason;
-    return out;
-  }
+  out.reason = no_complete_speed(spatial, criterion);
+  if (!out.reason.empty()) return out;
   SpeedProbe check([&](const Rational& v) {
     ++out.verifications;
     return verdict(corridor, plan, scenario, spatial, criterion, v, stop);
@@ -96,11 +101,8 @@ MinSpeedResult min_speed_near(const Corridor& corridor, const TeamPlan& plan, co
                               const SpatialResult& spatial, SpeedCriterion criterion, const Rational& tolerance,
                               const Rational& guess, const Rational& step) {
   MinSpeedResult out;
-  if (criterion == SpeedCriterion::complete && spatial.gap_free != Certainty::yes) {
-    out.reason = spatial.gap_free == Certainty::no ? "the plan has spatial gaps: no speed makes it complete"
-                                                   : "spatial part undecided: " + spatial.reason;
-    return out;
-  }
+  out.reason = no_complete_speed(spatial, criterion);
+  if (!out.reason.empty()) return out;
   SpeedProbe check([&](const Rational& v) {
     ++out.verifications;
     return verdict(corridor, plan, scenario, spatial, criterion, v, {});

@@ -33,6 +33,31 @@ TEST(MinSpeed, BracketEndsAreShortDecimalsWhenTheStartIsAThird) {
   }
 }
 
+TEST(MinSpeed, APlanWithAGapHasNoCompleteSpeedButATimelyOne) {
+  // One traversal at x = 50 on a 300 m strip: x > 100 is never mapped.
+  Scenario sc{"line", Path({0, 0}, {1, 0}, {LinePiece{300}}), 200, 100, 5, 25, 0, std::nullopt, "clm", Side::right};
+  Plan plan;
+  plan.legs.push_back(LineLeg{{50, -50}, {50, 50}});
+  plan.start = {50, -50};
+  const TeamPlan team(plan);
+  const Corridor corridor(sc.path, sc.w);
+  const SpatialResult spatial = verify_spatial(corridor, team, sc.f);
+  ASSERT_EQ(spatial.gap_free, Certainty::no);
+  const std::string why = "the plan has spatial gaps: no speed makes it complete";
+  const MinSpeedResult complete = min_speed(corridor, team, sc, spatial, SpeedCriterion::complete, Rational(1, 2));
+  EXPECT_FALSE(complete.bracket);
+  EXPECT_EQ(complete.reason, why);
+  EXPECT_EQ(complete.verifications, 0u);
+  const MinSpeedResult near =
+      min_speed_near(corridor, team, sc, spatial, SpeedCriterion::complete, Rational(1, 2), Rational(20), Rational(1));
+  EXPECT_FALSE(near.bracket);
+  EXPECT_EQ(near.reason, why);
+  // What it maps, it maps in time from some speed on: the gap does not stop
+  // the timely bracket.
+  const MinSpeedResult timely = min_speed(corridor, team, sc, spatial, SpeedCriterion::timely, Rational(1, 2));
+  EXPECT_TRUE(timely.bracket) << timely.reason;
+}
+
 /// A synthetic monotone criterion: fails below 11.9, holds from 12.1, and
 /// undecided between (as a tangency the enclosures cannot separate). Counts
 /// its calls.
