@@ -22,7 +22,7 @@ set(CLM_FUZZ_SECONDS 12 CACHE STRING "Seconds each fuzz target runs in the test 
 # verifications (54 s of CPU in the release build) run instrumented as fuzz
 # seeds, spatially.
 set(CLM_SANITIZE_TEST_FILTER
-    "-ReportProperties*:Theorem3.*:FailureTimeline.*:TeamPlanners.LanesAreGapFreeOnEveryScenario:Team.TwoHalves*:Team.Swapping*:TimelineCommand.Json*:TemporalVerifier.Workers*:SweepCommand.WorkerProcesses*:TeamCommand.MinUavs*:TemporalVerifier.BruteForceOnACurvedPath*:Scenarios/TemporalDenseGrid.*:TemporalVerifier.StraightLeastSpeedMatchesTheClosedForm:TemporalVerifier.FarAheadIsCompleteAndGapsAreNeverComplete:TemporalVerifier.HorizonAtMostHalfAFootprintDefeatsEverySpeed:TemporalVerifier.BruteForceSamplesAgreeWithTheLateArea:TemporalVerifier.CoverageDoesNotDecreaseWithSpeed:PlannerHarness.EveryPlannerOnEveryScenario:MinSpeed.BracketEndsAreShortDecimalsWhenTheStartIsAThird:SweepPlot.*:TimelineCommand.CsvHasOneRowPerEventAndPlotIsWritten:TeamCommand.ATeamPlanFileRoundTrips:CertifiedPlanners.*:CertifiedPlannersTest.*:TeamSearchPlanners.*:TeamSearchPlannersTest.*:TeamCommand.EveryTeamPlanFile*:Issue15.NearlyHalfTurn*"
+    "-ReportProperties*:Theorem3.*:FailureTimeline.*:TeamPlanners.LanesAreGapFreeOnEveryScenario:Team.TwoHalves*:Team.Swapping*:TimelineCommand.Json*:TemporalVerifier.Workers*:SweepCommand.WorkerProcesses*:TeamCommand.MinUavs*:TemporalVerifier.BruteForceOnACurvedPath*:Scenarios/TemporalDenseGrid.*:TemporalVerifier.StraightLeastSpeedMatchesTheClosedForm:TemporalVerifier.FarAheadIsCompleteAndGapsAreNeverComplete:TemporalVerifier.HorizonAtMostHalfAFootprintDefeatsEverySpeed:TemporalVerifier.BruteForceSamplesAgreeWithTheLateArea:TemporalVerifier.CoverageDoesNotDecreaseWithSpeed:PlannerHarness.EveryPlannerOnEveryScenario:MinSpeed.BracketEndsAreShortDecimalsWhenTheStartIsAThird:SweepPlot.*:TimelineCommand.CsvHasOneRowPerEventAndPlotIsWritten:TeamCommand.ATeamPlanFileRoundTrips:CertifiedPlanners.*:CertifiedPlannersTest.*:TeamSearchPlanners.*:TeamSearchPlannersTest.*:TeamCommand.EveryTeamPlanFile*:Issue15.NearlyHalfTurn*:AreaPerMetre.*"
     CACHE STRING "GoogleTest filter of the suite run under the sanitizers")
 # With CLM_CGAL_CHECKS only geometry/region.cpp is built differently, so the
 # checks build leaves out tests that drive the same region operations as
@@ -337,6 +337,7 @@ if(CLM_BUILD_TESTS)
     tests/proofs/team_test.cpp
     tests/proofs/verify_report_test.cpp
     tests/proofs/min_speed_test.cpp
+    tests/proofs/area_per_metre_test.cpp
     tests/proofs/certified_planners_test.cpp
     tests/proofs/team_planners_test.cpp
     tests/proofs/internal/local_jet_test.cpp
@@ -373,6 +374,7 @@ if(CLM_BUILD_TESTS)
       tests/proofs/failure_timeline_test.cpp
       tests/proofs/temporal_dense_grid_test.cpp
       tests/proofs/team_planners_test.cpp
+      tests/proofs/area_per_metre_test.cpp
       tests/app/golden_report_test.cpp
       tests/support/first_cover_oracle.cpp
       tests/support/grid_estimate.cpp)
