@@ -22,6 +22,12 @@ std::optional<Rational> exact_sqrt(const Rational& x) {
   return Rational(*num, *den);
 }
 
+std::optional<Vec2> exact_unit(const Vec2& v) {
+  const auto length = exact_sqrt(squared_length(v));
+  if (!length || *length == 0) return std::nullopt;
+  return Vec2{v.x / *length, v.y / *length};
+}
+
 bool QuadraticRoot::is_rational() const { return q == 0 || D == 0 || exact_sqrt(D).has_value(); }
 
 Rational QuadraticRoot::rational_value() const {

@@ -34,4 +34,8 @@ std::vector<QuadraticRoot> real_roots(const Rational& a, const Rational& b, cons
 /// sqrt(x) when x is the square of a rational.
 std::optional<Rational> exact_sqrt(const Rational& x);
 
+/// v / |v| when |v| is a nonzero rational (a direction legs can be flown
+/// along with rational lengths).
+std::optional<Vec2> exact_unit(const Vec2& v);
+
 }  // namespace clm

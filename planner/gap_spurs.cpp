@@ -81,13 +81,6 @@ Point2 point_at(const ArcLeg& leg, double at) {
   return leg.center + Rotation::from_tan_half(u).apply(leg.from - leg.center);
 }
 
-/// v / |v| when |v| is rational.
-std::optional<Vec2> exact_unit(const Vec2& v) {
-  const auto length = exact_sqrt(squared_length(v));
-  if (!length || *length == 0) return std::nullopt;
-  return Vec2{v.x / *length, v.y / *length};
-}
-
 /// A rational unit vector within 1e-9 rad of the direction of (dx, dy)
 /// (a rotation of (1, 0) by a rational tan(theta/2)), so that a spur along
 /// it has a rational length and an exact swath.

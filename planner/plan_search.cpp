@@ -348,13 +348,6 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
   return out;
 }
 
-/// The exact unit direction of a line leg, when its length is rational.
-std::optional<Vec2> unit_direction(const LineLeg& leg) {
-  const auto length = exact_sqrt(squared_length(leg.to - leg.from));
-  if (!length || *length == 0) return std::nullopt;
-  return Vec2{(leg.to.x - leg.from.x) / *length, (leg.to.y - leg.from.y) / *length};
-}
-
 }  // namespace
 
 std::optional<TraversalEndAhead> nearest_traversal_end(const Plan& plan, const Rational& f, const Point2& x) {
@@ -363,7 +356,7 @@ std::optional<TraversalEndAhead> nearest_traversal_end(const Plan& plan, const R
     if (i >= plan.roles.size() || plan.roles[i] != LegRole::traversal) continue;
     const auto* line = std::get_if<LineLeg>(&plan.legs[i]);
     if (line == nullptr) continue;
-    const auto u = unit_direction(*line);
+    const auto u = exact_unit(line->to - line->from);
     if (!u) continue;
     for (int end = 0; end < 2; ++end) {
       const Point2& at = end == 0 ? line->from : line->to;
@@ -396,7 +389,7 @@ Plan extend_traversals_toward(const Plan& plan, const Rational& f, const std::ve
       out.roles.push_back(role);
       continue;
     }
-    const Vec2 u = *unit_direction(*line);
+    const Vec2 u = *exact_unit(line->to - line->from);
     if (wanted[i][0] > 0) {
       const Point2 beyond = line->from - wanted[i][0] * u;
       out.legs.push_back(LineLeg{line->from, beyond});

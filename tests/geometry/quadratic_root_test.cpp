@@ -109,5 +109,15 @@ TEST(QuadraticRoot, ExactSqrtOnlyOfRationalSquares) {
   EXPECT_FALSE(exact_sqrt(-4).has_value());
 }
 
+TEST(QuadraticRoot, ExactUnitOnlyOfRationalLengths) {
+  const auto u = exact_unit(Vec2{-6, 8});
+  ASSERT_TRUE(u.has_value());
+  EXPECT_EQ(u->x, Rational(-3, 5));
+  EXPECT_EQ(u->y, Rational(4, 5));
+  EXPECT_EQ(squared_length(*exact_unit(Vec2{Rational(12, 7), Rational(5, 7)})), 1);
+  EXPECT_FALSE(exact_unit(Vec2{1, 1}).has_value());
+  EXPECT_FALSE(exact_unit(Vec2{0, 0}).has_value());
+}
+
 }  // namespace
 }  // namespace clm
