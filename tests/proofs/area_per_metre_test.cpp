@@ -76,7 +76,7 @@ TEST(AreaPerMetre, TheSameZigzagLeavesGapsOnAStripWiderThanItsBand) {
   const oracle::FirstCoverOracle oracle(sc, plan);
   int missed = 0;
   for (int i = 0; i <= 240; ++i) {
-    if (!oracle.first_cover(i, Rational(-63).convert_to<double>() + 0.25)) ++missed;
+    if (!oracle.first_cover(i, -62.75)) ++missed;
   }
   EXPECT_GT(missed, 0);
 }
