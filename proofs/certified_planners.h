@@ -98,12 +98,11 @@ struct LateSpurResult {
 /// by 0.1, 0.2, 0.4, ... m/s; at most 12 verifications, 8 failed ones in a
 /// row (5 once it has held). On worst_alternating_chord a 0.001 m^2 sliver
 /// of the outer edge at the first junction, which only the second
-/// traversal's end square maps,
-/// 0.1 s late, bound the plan at 25.66 m/s; spurs from the first traversal
-/// take it to 24.76. The last plan that held is bracketed again (to
-/// options.speed_tolerance); nullopt unless its certified speed is below
-/// bracket.hi. Choices are made in doubles, every verdict is exact. The
-/// plan must be gap-free.
+/// traversal's end square maps, 0.1 s late, bound the plan at 25.66 m/s;
+/// spurs from the first traversal take it to 24.76. The last plan that
+/// held is bracketed again (to options.speed_tolerance); nullopt unless
+/// its certified speed is below bracket.hi. Choices are made in doubles,
+/// every verdict is exact. The plan must be gap-free.
 std::optional<LateSpurResult> lower_by_late_spurs(const Scenario& scenario, const TeamPlan& team, const SpeedBracket& bracket,
                                                   const CertifiedPlanningOptions& options = {});
 
