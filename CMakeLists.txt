@@ -363,6 +363,7 @@ if(CLM_BUILD_TESTS)
     tests/app/route_import_test.cpp
     tests/app/mission_export_test.cpp
     tests/app/hostile_input_test.cpp
+    tests/app/command_help_test.cpp
     tests/properties/report_properties_test.cpp
   )
   if(CLM_SANITIZE)

@@ -42,7 +42,7 @@ void print_lemma_text(const Path& path, const AreaLemmaResult& r, std::ostream& 
 }  // namespace
 
 int run_lemma(const std::vector<std::string>& args, std::ostream& out) {
-  CommandLine cl("clm lemma PATH --w W [--json]", args);
+  CommandLine cl("clm lemma PATH [--w W] [--json]", args);
   cl.add_option("w", "corridor width (exact rational); defaults to a scenario's w");
   cl.add_flag("json", "print the report as JSON");
   cl.parse(1);

@@ -6,6 +6,8 @@
 #include "app/memory_limit.h"
 #include "geometry/input_error.h"
 
+#include <sstream>
+
 namespace po = boost::program_options;
 
 namespace clm::app {
@@ -34,6 +36,14 @@ void CommandLine::add_scenario_overrides() {
 
 void CommandLine::parse(std::size_t min_positional, std::size_t max_positional) {
   for (const auto& [flag, help] : limit_flags()) add_option(flag, help);
+  // Before parsing, so that `clm verify --help` needs no scenario.
+  for (const std::string& arg : args_) {
+    if (arg == "--help" || arg == "-h") {
+      std::ostringstream text;
+      text << "usage: " << usage_ << "\n" << options_;
+      throw HelpRequested(text.str());
+    }
+  }
   options_.add_options()("positional", po::value<std::vector<std::string>>(), "inputs");
   po::positional_options_description positional;
   positional.add("positional", -1);
@@ -90,9 +100,9 @@ ScenarioOverrides CommandLine::overrides() const {
   return out;
 }
 
-void add_scenario_inputs(CommandLine& cl, const std::string& plan_help) {
+void add_scenario_inputs(CommandLine& cl, const std::string& plan_help, bool json) {
   cl.add_option("plan", plan_help);
-  cl.add_flag("json", "print the report as JSON");
+  if (json) cl.add_flag("json", "print the report as JSON");
   cl.add_scenario_overrides();
 }
 

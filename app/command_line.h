@@ -14,6 +14,17 @@
 
 namespace clm::app {
 
+/// `clm COMMAND --help` (or `-h`): the command's usage and options, for
+/// stdout and exit status 0 (main catches it before running anything).
+class HelpRequested : public std::exception {
+ public:
+  explicit HelpRequested(std::string text) : text_(std::move(text)) {}
+  const char* what() const noexcept override { return text_.c_str(); }
+
+ private:
+  std::string text_;
+};
+
 class CommandLine {
  public:
   CommandLine(std::string usage, std::vector<std::string> args);
@@ -27,7 +38,8 @@ class CommandLine {
   /// Parses; InputError unless between `min_positional` and `max_positional`
   /// positional arguments are given. Every command takes the limit flags
   /// (limit_flags()); parsing sets the process's input_limits() from them
-  /// and its memory limit.
+  /// and its memory limit. HelpRequested when the arguments hold `--help`
+  /// or `-h`, whatever else they hold.
   void parse(std::size_t min_positional, std::size_t max_positional = 1);
 
   const std::vector<std::string>& positionals() const { return positionals_; }
@@ -54,8 +66,9 @@ class CommandLine {
 std::vector<std::pair<std::string, std::string>> limit_flags();
 
 /// The inputs `clm plan` and `clm verify` share: the scenario (positional),
-/// `--plan FILE`, `--json` and the scenario-field overrides.
-void add_scenario_inputs(CommandLine& cl, const std::string& plan_help);
+/// `--plan FILE`, `--json` (unless `json` is false: a command that prints
+/// no report) and the scenario-field overrides.
+void add_scenario_inputs(CommandLine& cl, const std::string& plan_help, bool json = true);
 
 /// Worker processes for the certifying planners, where the command offers
 /// --jobs (1 when it is not given).

@@ -22,7 +22,7 @@ std::string bracket_text(const MinSpeedResult& r) {
 }  // namespace
 
 int run_min_speed(const std::vector<std::string>& args, std::ostream& out) {
-  CommandLine cl("clm min-speed SCENARIO [--tol 0.01] [--json]", args);
+  CommandLine cl("clm min-speed SCENARIO [--plan FILE] [--tol 0.01] [--json]", args);
   cl.add_option("tol", "largest width hi - lo of each bracket, m/s (default 0.01)");
   add_scenario_inputs(cl, "use this plan file instead of the scenario's planner's plan");
   cl.parse(1);

@@ -31,7 +31,7 @@ nlohmann::json attempt_json(const Attempt& a) { return {{"uavs", a.uavs}, {"plan
 }  // namespace
 
 int run_min_uavs(const std::vector<std::string>& args, std::ostream& out) {
-  CommandLine cl("clm min-uavs SCENARIO --v-uav V [--max 16] [--planner P] [--jobs N] [-o plan.json] [--json]", args);
+  CommandLine cl("clm min-uavs SCENARIO [--v-uav V] [--max 16] [--planner P] [--jobs N] [--tol PP] [-o plan.json] [--json]", args);
   cl.add_option("max", "most UAVs tried (default 16)");
   cl.add_option("jobs", "worker processes for max-coverage's certification (default 1)");
   cl.add_option("output,o", "write the plan found (or the largest team tried) here");

@@ -30,7 +30,7 @@ int run_render(const std::vector<std::string>& args, std::ostream& out) {
   cl.add_option("output,o", "the picture to write (.svg, or .png with rsvg-convert)");
   cl.add_option("at", "time T in seconds (default: the end, t_end)");
   cl.add_flag("png", "write PNG (also chosen by an .png output name)");
-  add_scenario_inputs(cl, "draw this plan file instead of the scenario's planner's plan");
+  add_scenario_inputs(cl, "draw this plan file instead of the scenario's planner's plan", /*json=*/false);
   cl.parse(1);
   const auto output = cl.option("output");
   if (!output) throw InputError("-o", "required: where to write the picture");

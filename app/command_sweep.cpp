@@ -184,7 +184,7 @@ void write_tables(nlohmann::json rows, bool json, const std::optional<std::strin
 }  // namespace
 
 int run_sweep(const std::vector<std::string>& args, std::ostream& out) {
-  CommandLine cl("clm sweep SCENARIO... --speeds FROM:TO:STEP [--jobs N] [--shard i/n] [--json]", args);
+  CommandLine cl("clm sweep SCENARIO... --speeds FROM:TO:STEP [--jobs N] [--shard i/n] [--tol PP] [--json] [--plot out.svg]", args);
   cl.add_option("speeds", "UAV speeds FROM:TO:STEP in m/s (exact)");
   cl.add_option("jobs", "worker processes (default 1)");
   cl.add_option("shard", "run only task k with k mod n = i (merge shards with clm sweep-merge)");
@@ -221,7 +221,7 @@ int run_sweep(const std::vector<std::string>& args, std::ostream& out) {
 }
 
 int run_sweep_merge(const std::vector<std::string>& args, std::ostream& out) {
-  CommandLine cl("clm sweep-merge SHARD.json... [--json]", args);
+  CommandLine cl("clm sweep-merge SHARD.json... [--json] [--plot out.svg]", args);
   cl.add_flag("json", "print JSON instead of CSV");
   cl.add_option("plot", "also draw the merged sweep as SVG here");
   cl.parse(1, 100000);

@@ -16,24 +16,32 @@ namespace {
 constexpr const char* kHint = "usage: clm <command> [arguments] (clm --help lists the commands)\n";
 
 constexpr const char* kUsage =
-    "usage: clm <command> [arguments]\n"
+    "usage: clm <command> [arguments] (clm <command> --help: its options)\n"
     "commands:\n"
-    "  lemma PATH [--w W] [--json]                 area lemma check of a path (or scenario) file\n"
-    "  plan SCENARIO [--plan FILE] [-o plan.json] [--json]\n"
-    "                                              plan (default: Conformal Lawn Mower) and its length bounds\n"
-    "  verify SCENARIO [--plan FILE | --mission FILE] [--spatial-only] [--tol PP] [--max-cells N] [--jobs N] [--json]\n"
-    "                                              exact spatial and temporal verification of a plan or mission\n"
+    "  lemma PATH [--w W] [--json]\n"
+    "      area lemma check of a path (or scenario) file\n"
+    "  plan SCENARIO [--plan FILE] [-o plan.json] [--jobs N] [--json]\n"
+    "      plan (default: Conformal Lawn Mower) and its length bounds\n"
+    "  verify SCENARIO [--plan plan.json | --mission FILE...] [--spatial-only] [--tol PP] [--max-cells N] [--jobs N] [--json]\n"
+    "      exact spatial and temporal verification of a plan or mission\n"
     "  min-speed SCENARIO [--plan FILE] [--tol 0.01] [--json]\n"
-    "                                              least UAV speed for complete / timely coverage\n"
-    "  sweep SCENARIO... --speeds 20:30:1 [--jobs N] [--shard i/n] [--tol PP] [--json] [--plot out.svg]\n"
-    "                                              the paper's Tables I and II\n"
-    "  sweep-merge SHARD.json... [--json] [--plot out.svg]   merge sweep shards\n"
-    "  render SCENARIO [--plan FILE] [--at T] -o out.svg|.png   picture of a plan and its coverage\n"
-    "  min-uavs SCENARIO --v-uav V [--max 16]      least team certified complete at V\n"
-    "  timeline SCENARIO [--plan FILE] [--json] [--plot out.svg]   failure area at every event time\n"
-    "  random-path --seed S --pieces N --w W       a seeded random path in P, as a path file\n"
-    "  import-route FILE --w W --f F --v-gv V [--tol 2] -o scenario.json   a GPX/GeoJSON/KML route as a scenario\n"
-    "  export SCENARIO [--plan FILE] --format qgc|wpl|geojson -o FILE       a mission for QGroundControl, or GeoJSON\n"
+    "      least UAV speed for complete / timely coverage\n"
+    "  sweep SCENARIO... --speeds FROM:TO:STEP [--jobs N] [--shard i/n] [--tol PP] [--json] [--plot out.svg]\n"
+    "      the paper's Tables I and II\n"
+    "  sweep-merge SHARD.json... [--json] [--plot out.svg]\n"
+    "      merge sweep shards\n"
+    "  render SCENARIO [--plan FILE] [--at T] -o out.svg|out.png [--png]\n"
+    "      picture of a plan and its coverage\n"
+    "  min-uavs SCENARIO [--v-uav V] [--max 16] [--planner P] [--jobs N] [--tol PP] [-o plan.json] [--json]\n"
+    "      least team certified complete at v_uav\n"
+    "  timeline SCENARIO [--plan FILE] [--json] [--plot out.svg]\n"
+    "      failure area at every event time\n"
+    "  random-path --seed S --pieces N --w W\n"
+    "      a seeded random path in P, as a path file\n"
+    "  import-route FILE --w W --f F --v-gv V [--v-uav V] [--tol 2] [--name N] [--planner P] [--horizon H] [--json] -o scenario.json\n"
+    "      a GPX/GeoJSON/KML route as a scenario\n"
+    "  export SCENARIO [--plan FILE] --format qgc|wpl|geojson [--alt 120] [--sagitta 0.5] [--at T] [--json] -o FILE\n"
+    "      a mission (QGroundControl plan, waypoint list) or GeoJSON\n"
     "scenario fields as flags (plan, verify, min-speed, sweep, render, min-uavs, timeline):\n"
     "  --name --w --f --v-gv --v-uav --d-map --horizon --planner --start-side --uavs\n"
     "limits (every command; a request beyond one exits 2 naming it):\n";
@@ -77,6 +85,9 @@ int main(int argc, char** argv) {
     const int status = it->second(args, out);
     std::cout << out.str();
     return status;
+  } catch (const clm::app::HelpRequested& help) {
+    std::cout << help.what();
+    return 0;
   } catch (const clm::InputError& e) {
     std::cerr << "clm: error: " << e.what() << "\n";
     return 2;
