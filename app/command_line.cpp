@@ -6,6 +6,7 @@
 #include "app/memory_limit.h"
 #include "geometry/input_error.h"
 
+#include <algorithm>
 #include <sstream>
 
 namespace po = boost::program_options;
@@ -27,8 +28,9 @@ void CommandLine::add_flag(const std::string& name, const std::string& help) {
   options_.add_options()(name.c_str(), po::bool_switch(), help.c_str());
 }
 
-void CommandLine::add_scenario_overrides() {
+void CommandLine::add_scenario_overrides(const std::vector<std::string>& except) {
   for (const std::string& field : scenario_override_fields()) {
+    if (std::find(except.begin(), except.end(), field) != except.end()) continue;
     add_option(override_flag(field).substr(2), "override the scenario's " + field);
     override_fields_.push_back(field);
   }
@@ -36,18 +38,17 @@ void CommandLine::add_scenario_overrides() {
 
 void CommandLine::parse(std::size_t min_positional, std::size_t max_positional) {
   for (const auto& [flag, help] : limit_flags()) add_option(flag, help);
-  // Before parsing, so that `clm verify --help` needs no scenario.
-  for (const std::string& arg : args_) {
-    if (arg == "--help" || arg == "-h") {
-      std::ostringstream text;
-      text << "usage: " << usage_ << "\n" << options_;
-      throw HelpRequested(text.str());
-    }
-  }
+  add_flag("help,h", "print this usage and the options, and do nothing else");
+  std::ostringstream help;
+  help << "usage: " << usage_ << "\n" << options_;  // before the hidden positional entry
   options_.add_options()("positional", po::value<std::vector<std::string>>(), "inputs");
   po::positional_options_description positional;
   positional.add("positional", -1);
   po::store(po::command_line_parser(args_).options(options_).positional(positional).run(), values_);
+  // Parsed as an option, so that `--plan -h` names a file and `-- -h` is a
+  // positional; checked before anything else, so that `clm verify --help`
+  // needs no scenario.
+  if (flag("help")) throw HelpRequested(help.str());
   po::notify(values_);
   apply_limit_flags();
   if (values_.count("positional")) positionals_ = values_["positional"].as<std::vector<std::string>>();

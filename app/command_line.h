@@ -16,10 +16,11 @@ namespace clm::app {
 
 /// `clm COMMAND --help` (or `-h`): the command's usage and options, for
 /// stdout and exit status 0 (main catches it before running anything).
-class HelpRequested : public std::exception {
+/// Not a std::exception, so that no handler of errors mistakes it for one.
+class HelpRequested {
  public:
   explicit HelpRequested(std::string text) : text_(std::move(text)) {}
-  const char* what() const noexcept override { return text_.c_str(); }
+  const std::string& text() const { return text_; }
 
  private:
   std::string text_;
@@ -33,13 +34,14 @@ class CommandLine {
   void add_flag(const std::string& name, const std::string& help);
   /// An option that may be given several times, its values in order.
   void add_list_option(const std::string& name, const std::string& help);
-  /// One flag per scenario field (`--v-uav`, `--horizon`, ...).
-  void add_scenario_overrides();
+  /// One flag per scenario field (`--v-uav`, `--horizon`, ...), but those
+  /// in `except` (field names, "v_uav").
+  void add_scenario_overrides(const std::vector<std::string>& except = {});
   /// Parses; InputError unless between `min_positional` and `max_positional`
   /// positional arguments are given. Every command takes the limit flags
   /// (limit_flags()); parsing sets the process's input_limits() from them
-  /// and its memory limit. HelpRequested when the arguments hold `--help`
-  /// or `-h`, whatever else they hold.
+  /// and its memory limit. HelpRequested when `--help` or `-h` is among
+  /// the options (an unknown option is still an error first).
   void parse(std::size_t min_positional, std::size_t max_positional = 1);
 
   const std::vector<std::string>& positionals() const { return positionals_; }

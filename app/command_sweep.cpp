@@ -191,7 +191,7 @@ int run_sweep(const std::vector<std::string>& args, std::ostream& out) {
   cl.add_option("tol", "coverage enclosure width, percentage points (default 0.01)");
   cl.add_flag("json", "print JSON (needed for sweep-merge) instead of CSV");
   cl.add_option("plot", "also draw coverage against speed and the least speeds as SVG here");
-  cl.add_scenario_overrides();
+  cl.add_scenario_overrides({"v_uav"});  // the speeds are --speeds
   cl.parse(1, 1000);
   if (!cl.option("speeds")) throw InputError("--speeds", "required, e.g. --speeds 20:30:1");
   const std::vector<Rational> speeds = parse_speeds(*cl.option("speeds"));
@@ -205,7 +205,6 @@ int run_sweep(const std::vector<std::string>& args, std::ostream& out) {
     if (options.tolerance_percent <= 0) throw InputError("--tol", "must be > 0");
   }
   const ScenarioOverrides overrides = cl.overrides();
-  if (overrides.count("v_uav")) throw InputError("--v-uav", "give the speeds with --speeds in a sweep");
   std::vector<Task> tasks;
   for (const auto& file : cl.positionals()) {
     check_plan_size_bound(read_scenario_file(file, overrides));  // bad input fails before any work starts

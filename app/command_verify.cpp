@@ -112,7 +112,7 @@ void print_mission_text(const std::string& file, const geo::ReadMission& mission
 }  // namespace
 
 int run_verify(const std::vector<std::string>& args, std::ostream& out) {
-  CommandLine cl("clm verify SCENARIO [--plan plan.json | --mission FILE...] [--spatial-only] [--tol PP] [--max-cells N] [--jobs N] [--json]", args);
+  CommandLine cl("clm verify SCENARIO [--plan plan.json | [--mission FILE]...] [--spatial-only] [--tol PP] [--max-cells N] [--jobs N] [--json]", args);
   add_scenario_inputs(cl, "verify this plan file instead of the scenario's planner's plan");
   cl.add_flag("spatial-only", "skip the temporal part");
   cl.add_option("tol", "largest width of the coverage-percent enclosure, percentage points (default 0.001)");

@@ -22,7 +22,7 @@ constexpr const char* kUsage =
     "      area lemma check of a path (or scenario) file\n"
     "  plan SCENARIO [--plan FILE] [-o plan.json] [--jobs N] [--json]\n"
     "      plan (default: Conformal Lawn Mower) and its length bounds\n"
-    "  verify SCENARIO [--plan plan.json | --mission FILE...] [--spatial-only] [--tol PP] [--max-cells N] [--jobs N] [--json]\n"
+    "  verify SCENARIO [--plan plan.json | [--mission FILE]...] [--spatial-only] [--tol PP] [--max-cells N] [--jobs N] [--json]\n"
     "      exact spatial and temporal verification of a plan or mission\n"
     "  min-speed SCENARIO [--plan FILE] [--tol 0.01] [--json]\n"
     "      least UAV speed for complete / timely coverage\n"
@@ -42,7 +42,7 @@ constexpr const char* kUsage =
     "      a GPX/GeoJSON/KML route as a scenario\n"
     "  export SCENARIO [--plan FILE] --format qgc|wpl|geojson [--alt 120] [--sagitta 0.5] [--at T] [--json] -o FILE\n"
     "      a mission (QGroundControl plan, waypoint list) or GeoJSON\n"
-    "scenario fields as flags (plan, verify, min-speed, sweep, render, min-uavs, timeline):\n"
+    "scenario fields as flags (plan, verify, min-speed, sweep but --v-uav, render, min-uavs, timeline, export):\n"
     "  --name --w --f --v-gv --v-uav --d-map --horizon --planner --start-side --uavs\n"
     "limits (every command; a request beyond one exits 2 naming it):\n";
 
@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
     std::cout << out.str();
     return status;
   } catch (const clm::app::HelpRequested& help) {
-    std::cout << help.what();
+    std::cout << help.text();
     return 0;
   } catch (const clm::InputError& e) {
     std::cerr << "clm: error: " << e.what() << "\n";

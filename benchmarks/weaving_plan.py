@@ -4,7 +4,8 @@
 Traversals across the corridor flown as zigzags of tilted legs (steps
 (+-dx, dy) metres), the k-th centred on x = x0 + k S, from offset -reach to
 +reach and back in turn, joined by transits along the edges, until a
-traversal lies within S/2 of the path end. Every coordinate is exact (the
+traversal's centre lies within S/2 of the path end or beyond it (at most
+S/2 beyond: its band covers the end). Every coordinate is exact (the
 steps are integers or rationals), so `clm verify` and `clm min-speed`
 judge the plan exactly. proofs/speed_lower_bound.md ("Why the factor
 sqrt(2) cannot simply go") has what it measured:
@@ -56,6 +57,12 @@ def main():
     parser.add_argument("-o", "--output", required=True)
     a = parser.parse_args()
     spacing = Fraction(a.spacing)
+    for name, value in (("--spacing", spacing), ("--reach", Fraction(a.reach)), ("--dy", Fraction(a.dy)),
+                        ("--length", Fraction(a.length))):
+        if value <= 0:
+            parser.error("%s must be > 0" % name)
+    if Fraction(a.dx) < 0:
+        parser.error("--dx must be >= 0")
     legs = weaving_legs(Fraction(a.length), spacing, Fraction(a.reach), Fraction(a.dx), Fraction(a.dy),
                         Fraction(a.x0) if a.x0 else spacing / 2)
     plan = {"legs": [{"line": {"from": [str(p[0]), str(p[1])], "to": [str(q[0]), str(q[1])]}} for p, q in legs]}
