@@ -134,7 +134,13 @@ std::optional<std::pair<std::size_t, Spur>> spur_of(const Plan& plan, const Rati
     std::optional<Foot> foot;
     double along = 0;
     if (const auto* line = std::get_if<LineLeg>(&plan.legs[i])) {
-      foot = foot_on(*line, x, half - to_double(margin));
+      // Beside the line: within the tip square's reach past an end, with
+      // the repair's own margin f/50 to spare. A late spur's margin grows
+      // (certified_planners.cpp) to carry its tip further along the
+      // normal, not to narrow that reach: on r200 a point 46.8 m past a
+      // traversal's end got a spur straight toward it (32.5 m, tilted) once
+      // its margin reached 12 m, where one along the normal was due.
+      foot = foot_on(*line, x, half - std::min(to_double(margin), to_double(f) / 50));
       if (foot) along = along_of(*line, foot->at);
     }
     if (const auto* arc = std::get_if<ArcLeg>(&plan.legs[i])) {

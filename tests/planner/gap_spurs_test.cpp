@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <tuple>
+#include <vector>
 
 namespace clm {
 namespace {
@@ -118,6 +119,27 @@ TEST(GapSpurs, ReachAPointPastALegsEndStraightTowardIt) {
   EXPECT_LE(abs(dot(x - spur.to, n)), f / 2);
   EXPECT_LE(abs(cross(n, x - spur.to)), f / 2);
   EXPECT_GE(dot(x - spur.to, n), f / 2 - margin - Rational(1, 100));
+}
+
+// A late spur's margin grows to carry its tip further along the normal,
+// not to narrow what counts as beside: a point 47 m past a lane's end and
+// 51 m to its side gets a spur along the normal with a 12 m margin as with
+// 2 m (on r200 a 12 m margin sent it straight toward the point, a spur
+// 32.5 m long that mapped the late strip no sooner, and the late spurs
+// stopped at 23.194 m/s instead of 23.169). Exact check: the tip's square
+// holds the point.
+TEST(GapSpurs, AGrownMarginStillSpursAlongTheNormalBesideAnEnd) {
+  const Rational f = 100;
+  const Plan plan = plan_of({LineLeg{{50, 50}, {150, 50}}});
+  const Point2 x{197, 101};
+  for (const Rational margin : std::vector<Rational>{f / 50, 12}) {
+    const Plan out = add_spurs_toward(plan, f, {x}, margin);
+    ASSERT_EQ(out.legs.size(), 3u) << margin;
+    const auto& spur = std::get<LineLeg>(out.legs[1]);
+    EXPECT_EQ(spur, (LineLeg{{150, 50}, {150, 50 + 1 + margin}})) << margin;
+    EXPECT_LE(abs(x.x - spur.to.x), f / 2);
+    EXPECT_LE(abs(x.y - spur.to.y), f / 2);
+  }
 }
 
 // A point no leg passes within f/2 + f/4 of gets no spur: the repair is for
