@@ -92,6 +92,11 @@ def round_3(x):
     return "%d.%03d" % (n // 1000, n % 1000)
 
 
+def bracket(value):
+    """{"lo", "hi"} of a JSON enclosure as exact text, or None."""
+    return {"lo": str(value["lo"]), "hi": str(value.get("hi"))} if isinstance(value, dict) else None
+
+
 def first_line(text):
     for line in text.splitlines():
         if line.strip():
@@ -186,17 +191,15 @@ def plan_and_verify(args, scenario, k, out_dir):
     rec["temporal_status"] = str(temporal.get("status"))
     rec["timely"] = temporal.get("timely") if isinstance(temporal.get("timely"), bool) else str(temporal.get("timely"))
     rec["gap_free"] = spatial.get("gap_free") if isinstance(spatial.get("gap_free"), bool) else str(spatial.get("gap_free"))
-    cov = temporal.get("coverage_percent") or {}
-    rec["coverage_percent"] = {"lo": str(cov.get("lo")), "hi": str(cov.get("hi"))}
+    rec["coverage_percent"] = bracket(temporal.get("coverage_percent"))
     rep_plan = report.get("plan") or {}
-    rec["plan_length"] = {"lo": str((rep_plan.get("length") or {}).get("lo")),
-                          "hi": str((rep_plan.get("length") or {}).get("hi"))}
+    rec["plan_length"] = bracket(rep_plan.get("length"))
     cell["verified"] = temporal.get("status") == "complete"
     log("[%s K=%d]   verify at %s: %s (%.1f s)" % (scenario, k, v_text, rec["temporal_status"], rec["wall_s"]))
     if k > 1:
         sep = rep_plan.get("min_separation")
         if isinstance(sep, dict) and sep.get("lo") is not None:
-            cell["min_separation"] = {"lo": str(sep["lo"]), "hi": str(sep.get("hi"))}
+            cell["min_separation"] = bracket(sep)
             cell["min_separation_round1"] = round_1(to_fraction(sep["lo"]))
         else:
             cell["min_separation"] = None
@@ -215,14 +218,9 @@ def min_speed(args, scenario, plan_path):
     except ValueError as e:
         rec["error"] = "min-speed --json printed no JSON: %s" % e
         return rec
-    comp = rep.get("complete")
-    rec["complete"] = {"lo": str(comp["lo"]), "hi": str(comp["hi"])} if isinstance(comp, dict) else None
-    tim = rep.get("timely")
-    rec["timely"] = {"lo": str(tim["lo"]), "hi": str(tim["hi"])} if isinstance(tim, dict) else None
+    for key in ("complete", "timely", "any_plan_lower_bound", "ratio_to_lower_bound"):
+        rec[key] = bracket(rep.get(key))
     rec["reason"] = rep.get("reason")
-    for key in ("any_plan_lower_bound", "ratio_to_lower_bound"):
-        val = rep.get(key)
-        rec[key] = {"lo": str(val["lo"]), "hi": str(val["hi"])} if isinstance(val, dict) else None
     if rec["complete"]:
         rec["complete_hi_ceil3"] = ceil_3(to_fraction(rec["complete"]["hi"]))
     log("[%s K=1]   min-speed: complete %s (%.1f s)" % (scenario, rec["complete"], rec["wall_s"]))
@@ -241,8 +239,7 @@ def baseline(args, scenario, planner):
         try:
             rep = load_json_exact(out)
             for key in ("complete", "timely"):
-                val = rep.get(key)
-                res[key] = {"lo": str(val["lo"]), "hi": str(val["hi"])} if isinstance(val, dict) else None
+                res[key] = bracket(rep.get(key))
         except (ValueError, TypeError) as e:
             rec["error"] = "min-speed --json printed no JSON: %s" % e
     return res
@@ -284,8 +281,7 @@ def min_uavs(args, scenario, v):
             res["complete"] = rep.get("complete")
             res["uavs"] = int(str(rep.get("uavs"))) if rep.get("uavs") is not None else None
             res["planner"] = rep.get("planner")
-            sep = rep.get("min_separation")
-            res["min_separation"] = {"lo": str(sep["lo"]), "hi": str(sep.get("hi"))} if isinstance(sep, dict) else None
+            res["min_separation"] = bracket(rep.get("min_separation"))
             res["tried"] = rep.get("tried")
         except (ValueError, TypeError) as e:
             rec["error"] = "min-uavs --json printed no JSON: %s" % e
