@@ -206,17 +206,25 @@ def plan_and_verify(args, scenario, k, out_dir):
     return cell
 
 
-def min_speed(args, scenario, plan_path):
-    scen_path = os.path.join("data", scenario + ".json")
-    cmd = [args.clm, "min-speed", scen_path, "--plan", plan_path, "--tol", args.min_speed_tol, "--json"]
-    log("[%s K=1] %s" % (scenario, shlex.join(cmd)))
+def run_report(args, tag, scenario, command, *rest):
+    """`clm COMMAND data/S.json REST... --json`, logged and timed: its run
+    record and its JSON report (None when it failed or printed no JSON,
+    the record then saying why)."""
+    cmd = [args.clm, command, os.path.join("data", scenario + ".json")] + list(rest) + ["--json"]
+    log("[%s] %s" % (tag, shlex.join(cmd)))
     rec, out, _ = run(cmd, args.timeout)
     if rec["exit"] != 0:
-        return rec
+        return rec, None
     try:
-        rep = load_json_exact(out)
+        return rec, load_json_exact(out)
     except ValueError as e:
-        rec["error"] = "min-speed --json printed no JSON: %s" % e
+        rec["error"] = "%s --json printed no JSON: %s" % (command, e)
+        return rec, None
+
+
+def min_speed(args, scenario, plan_path):
+    rec, rep = run_report(args, scenario + " K=1", scenario, "min-speed", "--plan", plan_path, "--tol", args.min_speed_tol)
+    if rep is None:
         return rec
     for key in ("complete", "timely", "any_plan_lower_bound", "ratio_to_lower_bound"):
         rec[key] = bracket(rep.get(key))
@@ -230,18 +238,11 @@ def min_speed(args, scenario, plan_path):
 def baseline(args, scenario, planner):
     """`clm min-speed data/S.json --planner P`: README's `clm` and
     `clm-certified` columns."""
-    scen_path = os.path.join("data", scenario + ".json")
-    cmd = [args.clm, "min-speed", scen_path, "--planner", planner, "--tol", args.min_speed_tol, "--json"]
-    log("[%s] %s" % (scenario, shlex.join(cmd)))
-    rec, out, _ = run(cmd, args.timeout)
+    rec, rep = run_report(args, scenario, scenario, "min-speed", "--planner", planner, "--tol", args.min_speed_tol)
     res = {"scenario": scenario, "planner": planner, "run": rec}
-    if rec["exit"] == 0:
-        try:
-            rep = load_json_exact(out)
-            for key in ("complete", "timely"):
-                res[key] = bracket(rep.get(key))
-        except (ValueError, TypeError) as e:
-            rec["error"] = "min-speed --json printed no JSON: %s" % e
+    if rep is not None:
+        for key in ("complete", "timely"):
+            res[key] = bracket(rep.get(key))
     return res
 
 
@@ -270,21 +271,14 @@ def figure(cell):
 
 
 def min_uavs(args, scenario, v):
-    scen_path = os.path.join("data", scenario + ".json")
-    cmd = [args.clm, "min-uavs", scen_path, "--v-uav", v, "--max", str(args.max_uavs), "--json"]
-    log("[%s] %s" % (scenario, shlex.join(cmd)))
-    rec, out, _ = run(cmd, args.timeout)
+    rec, rep = run_report(args, scenario, scenario, "min-uavs", "--v-uav", v, "--max", str(args.max_uavs))
     res = {"scenario": scenario, "v_uav": v, "run": rec}
-    if rec["exit"] == 0:
-        try:
-            rep = load_json_exact(out)
-            res["complete"] = rep.get("complete")
-            res["uavs"] = int(str(rep.get("uavs"))) if rep.get("uavs") is not None else None
-            res["planner"] = rep.get("planner")
-            res["min_separation"] = bracket(rep.get("min_separation"))
-            res["tried"] = rep.get("tried")
-        except (ValueError, TypeError) as e:
-            rec["error"] = "min-uavs --json printed no JSON: %s" % e
+    if rep is not None:
+        res["complete"] = rep.get("complete")
+        res["uavs"] = int(str(rep.get("uavs"))) if rep.get("uavs") is not None else None
+        res["planner"] = rep.get("planner")
+        res["min_separation"] = bracket(rep.get("min_separation"))
+        res["tried"] = rep.get("tried")
     log("[%s]   min-uavs at %s: %s (%.1f s)" % (scenario, v, res.get("uavs", rec.get("error")), rec["wall_s"]))
     return res
 
