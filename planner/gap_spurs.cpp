@@ -23,6 +23,8 @@ struct Spur {
   Point2 from;
   Point2 tip;
   Rational reach;
+  /// Flown along the leg's own circle past its end and back, not straight.
+  std::optional<ArcLeg> along_arc;
 };
 
 /// The point of `leg` beside x (the foot of the perpendicular from x, or the
@@ -68,6 +70,40 @@ std::optional<Foot> foot_on(const ArcLeg& leg, const Point2& x) {
   return Foot{a, std::abs(std::hypot(vx, vy) - rho)};
 }
 
+/// An arc's continuation past its end far enough that its footprint there,
+/// square to the circle, holds x with `margin` to spare ahead: x lies
+/// beyond the end (at most f/4 of arc plus the margin past where the end
+/// square reaches) and across from the circle within f/2 of it at the
+/// tip. On r200 the outer lane's end at 34.2 deg left a strip of the outer
+/// edge at 41.3-43 deg to a traversal 27 s later; a straight spur along the
+/// tangent keeps the end square's heading, the circle turns it toward the
+/// strip (on the same plan, 8 m straight: [23.157, 23.162] m/s; 7.9 m
+/// along the circle: [23.140, 23.144]).
+std::optional<Spur> continuation_of(const ArcLeg& leg, const Point2& x, double f, double margin) {
+  const double cx = to_double(leg.center.x), cy = to_double(leg.center.y);
+  const double ex = to_double(leg.to.x) - cx, ey = to_double(leg.to.y) - cy;
+  const double rho = std::hypot(ex, ey), vx = to_double(x.x) - cx, vy = to_double(x.y) - cy, r = std::hypot(vx, vy);
+  if (rho <= 0 || r <= f / 2) return std::nullopt;
+  // x's angle past the end, in the arc's sense.
+  double beyond = std::atan2(ex * vy - ey * vx, ex * vx + ey * vy);
+  if (!leg.ccw) beyond = -beyond;
+  if (beyond <= 0) return std::nullopt;
+  // The tip's angle past the end: x at most f/2 - margin ahead of its square.
+  const double turn = beyond - std::asin(std::min(1.0, (f / 2 - margin) / r));
+  if (turn <= 0 || rho * turn > f / 4 + margin) return std::nullopt;
+  if (std::abs(r * std::cos(beyond - turn) - rho) > f / 2) return std::nullopt;
+  const Rational h(std::tan((leg.ccw ? turn : -turn) / 2)), eps(1, 1000000000);
+  // Rounded away from the end: the tip turns at least `turn`.
+  const Rational u = leg.ccw ? simplest_rational_between(h, h + eps) : simplest_rational_between(h - eps, h);
+  Spur spur;
+  spur.at = angle_along(leg, ex, ey);  // the end's parameter: after any other spur on the leg
+  spur.from = leg.to;
+  spur.tip = leg.center + Rotation::from_tan_half(u).apply(leg.to - leg.center);
+  spur.reach = ceil_centimetres(Rational(rho * turn));
+  spur.along_arc = ArcLeg{leg.center, leg.to, spur.tip, leg.ccw};
+  return spur;
+}
+
 /// The exact point of a leg at parameter `at`.
 Point2 point_at(const LineLeg& leg, double at) {
   const Rational t = simplest_rational_between(Rational(at) - Rational(1, 1000000000), Rational(at) + Rational(1, 1000000000));
@@ -109,14 +145,25 @@ void split_with_spurs(const L& leg, std::vector<Spur> spurs, LegRole role, std::
       roles.push_back(role);
       rest.from = spur.from;
     }
-    legs.push_back(LineLeg{spur.from, spur.tip});
-    legs.push_back(LineLeg{spur.tip, spur.from});
+    if (spur.along_arc) {
+      legs.push_back(*spur.along_arc);
+      legs.push_back(ArcLeg{spur.along_arc->center, spur.tip, spur.from, !spur.along_arc->ccw});
+    } else {
+      legs.push_back(LineLeg{spur.from, spur.tip});
+      legs.push_back(LineLeg{spur.tip, spur.from});
+    }
     roles.insert(roles.end(), {LegRole::transit, LegRole::transit});
   }
   if (rest.from != rest.to) {
     legs.push_back(rest);
     roles.push_back(role);
   }
+}
+
+/// An arc leg's length, metres.
+double arc_length(const ArcLeg& leg) {
+  const double sweep = angle_along(leg, to_double(leg.to.x - leg.center.x), to_double(leg.to.y - leg.center.y));
+  return sweep * std::sqrt(to_double(squared_length(leg.from - leg.center)));
 }
 
 /// How far along `leg` its parameter `at` lies, metres.
@@ -126,12 +173,15 @@ double along_of(const ArcLeg& leg, double at) { return at * std::sqrt(to_double(
 /// The spur toward x and the leg it leaves, when one qualifies: from the
 /// nearest leg, or the nearest whose foot `allowed` admits.
 std::optional<std::pair<std::size_t, Spur>> spur_of(const Plan& plan, const Rational& f, const Point2& x, const Rational& margin,
-                                                    const SpurAllowed* allowed = nullptr) {
+                                                    const SpurAllowed* allowed = nullptr, SpurShapes shapes = SpurShapes::straight) {
   const double half = to_double(f) / 2, most = to_double(f) / 4;
   std::optional<std::size_t> best;
-  Foot nearest;
+  double best_distance = 0;  // how far past best's centre line the tip's square must reach
+  Foot nearest;              // best's foot, unless it flies on along an arc
+  std::optional<Spur> on;    // best's spur when it flies on along an arc past its end
   for (std::size_t i = 0; i < plan.legs.size(); ++i) {
     std::optional<Foot> foot;
+    std::optional<Spur> continuation;
     double along = 0;
     if (const auto* line = std::get_if<LineLeg>(&plan.legs[i])) {
       // Beside the line: within the tip square's reach past an end, with
@@ -146,12 +196,20 @@ std::optional<std::pair<std::size_t, Spur>> spur_of(const Plan& plan, const Rati
     if (const auto* arc = std::get_if<ArcLeg>(&plan.legs[i])) {
       foot = foot_on(*arc, x);
       if (foot) along = along_of(*arc, foot->at);
+      // Past an arc's end a late spur may fly on along its circle.
+      if (!foot && shapes == SpurShapes::also_along_arcs) continuation = continuation_of(*arc, x, to_double(f), to_double(margin));
+      if (continuation) along = arc_length(*arc);
     }
-    if (!foot || foot->distance > half + most || (best && foot->distance >= nearest.distance)) continue;
-    if (allowed && !(*allowed)(i, along, std::max(0.0, foot->distance - half) + to_double(margin))) continue;
-    best = i, nearest = *foot;
+    if (!foot && !continuation) continue;
+    const double distance = foot ? foot->distance : half + to_double(continuation->reach - margin);
+    const double reach = foot ? std::max(0.0, distance - half) + to_double(margin) : to_double(continuation->reach);
+    if (distance > half + most || (best && distance >= best_distance)) continue;
+    if (allowed && !(*allowed)(i, along, reach)) continue;
+    best = i, best_distance = distance, on = continuation;
+    if (foot) nearest = *foot;
   }
-  if (!best || nearest.distance > half + most || nearest.distance <= 0) return std::nullopt;
+  if (!best || best_distance > half + most || best_distance <= 0) return std::nullopt;
+  if (on) return std::make_pair(*best, *on);
   Point2 p;
   std::optional<Vec2> normal;  // the leg's normal at p, exact when it can be
   if (const auto* line = std::get_if<LineLeg>(&plan.legs[*best])) {
@@ -169,7 +227,7 @@ std::optional<std::pair<std::size_t, Spur>> spur_of(const Plan& plan, const Rati
   if (dot(x - p, n) < 0) n = Vec2{-n.x, -n.y};
   // Far enough that x lies f/2 - margin ahead of the tip's square centre.
   const Rational reach = ceil_centimetres(std::max(Rational(0), Rational(nearest.distance) - f / 2) + margin);
-  const Spur spur{nearest.at, p, p + reach * n, reach};
+  const Spur spur{nearest.at, p, p + reach * n, reach, std::nullopt};
   return std::make_pair(*best, spur);
 }
 
@@ -217,14 +275,14 @@ Plan add_spurs_toward(const Plan& plan, const Rational& f, const std::vector<Poi
 }
 
 std::optional<Rational> spur_reach(const Plan& plan, const Rational& f, const Point2& point, const Rational& margin,
-                                   const SpurAllowed& allowed) {
-  if (const auto spur = spur_of(plan, f, point, margin, &allowed)) return spur->second.reach;
+                                   const SpurAllowed& allowed, SpurShapes shapes) {
+  if (const auto spur = spur_of(plan, f, point, margin, &allowed, shapes)) return spur->second.reach;
   return std::nullopt;
 }
 
 std::optional<Plan> add_spur_toward(const Plan& plan, const Rational& f, const Point2& point, const Rational& margin,
-                                    const SpurAllowed& allowed) {
-  const auto spur = spur_of(plan, f, point, margin, &allowed);
+                                    const SpurAllowed& allowed, SpurShapes shapes) {
+  const auto spur = spur_of(plan, f, point, margin, &allowed, shapes);
   if (!spur) return std::nullopt;
   std::vector<std::vector<Spur>> spurs(plan.legs.size());
   spurs[spur->first].push_back(spur->second);

@@ -40,13 +40,24 @@ std::optional<Rational> spur_reach(const Plan& plan, const Rational& f, const Po
 /// be there in time.
 using SpurAllowed = std::function<bool(std::size_t leg, double along, double reach)>;
 
+/// What a spur toward a late point may be: straight (as add_spurs_toward
+/// flies them), or also along an arc past its end.
+enum class SpurShapes { straight, also_along_arcs };
+
 /// The plan with one spur toward `point` (the spur add_spurs_toward would
 /// fly), from the nearest leg among those whose foot `allowed` admits;
-/// nullopt when none passes within f / 2 + f / 4 of it.
+/// nullopt when none passes within f / 2 + f / 4 of it. With
+/// `also_along_arcs` a point past an arc's end may also get a spur that
+/// flies on along the arc's circle and back, the tip (an exact rational
+/// rotation of the end) just far enough that its square holds the point
+/// with `margin` ahead to spare, at most f/4 + margin of arc on: a late
+/// strip ahead of a lane's end is mapped by the lane's own footprint
+/// turning with the circle, where a straight spur along the tangent keeps
+/// the end's heading.
 std::optional<Plan> add_spur_toward(const Plan& plan, const Rational& f, const Point2& point, const Rational& margin,
-                                    const SpurAllowed& allowed);
+                                    const SpurAllowed& allowed, SpurShapes shapes = SpurShapes::straight);
 /// The length of that spur (one way), if any.
 std::optional<Rational> spur_reach(const Plan& plan, const Rational& f, const Point2& point, const Rational& margin,
-                                   const SpurAllowed& allowed);
+                                   const SpurAllowed& allowed, SpurShapes shapes = SpurShapes::straight);
 
 }  // namespace clm

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <tuple>
 #include <vector>
 
@@ -132,13 +133,63 @@ TEST(GapSpurs, AGrownMarginStillSpursAlongTheNormalBesideAnEnd) {
   const Rational f = 100;
   const Plan plan = plan_of({LineLeg{{50, 50}, {150, 50}}});
   const Point2 x{197, 101};
-  for (const Rational margin : std::vector<Rational>{f / 50, 12}) {
+  for (const Rational& margin : std::vector<Rational>{f / 50, 12}) {
     const Plan out = add_spurs_toward(plan, f, {x}, margin);
     ASSERT_EQ(out.legs.size(), 3u) << margin;
     const auto& spur = std::get<LineLeg>(out.legs[1]);
     EXPECT_EQ(spur, (LineLeg{{150, 50}, {150, 50 + 1 + margin}})) << margin;
     EXPECT_LE(abs(x.x - spur.to.x), f / 2);
     EXPECT_LE(abs(x.y - spur.to.y), f / 2);
+  }
+}
+
+// A late point past an arc lane's end, beyond its end square's reach, gets
+// a spur that flies on along the lane's circle and back (on r200 the outer
+// lane's end left a strip of the outer edge to a traversal 27 s later): a
+// lane of radius 350 about the origin, turned by tan(theta/2) = 1/4 (28.07
+// deg), and a point at radius 395, 9 deg past the end. The tip turns by
+// 9 deg - asin(48 / 395) = 2.02 deg (12.3 m), stays on the circle exactly,
+// and its square, square to the circle there, holds the point with the
+// margin ahead to spare (exact check in the tip's own frame). Straight
+// spurs only, and the gap repair, leave such a point alone as before.
+TEST(GapSpurs, FlyOnAlongAnArcTowardALatePointPastItsEnd) {
+  const Rational f = 100, margin = f / 50, rho = 350;
+  const Point2 center{0, 0};
+  const SpurAllowed any = [](std::size_t, double, double) { return true; };
+  // Counterclockwise, and mirrored in the x axis (clockwise).
+  for (const int sign : {1, -1}) {
+    const Vec2 turned = Rotation::from_tan_half(Rational(1, 4)).apply(Vec2{rho, 0});
+    const Point2 end = center + Vec2{turned.x, sign * turned.y};
+    const Plan plan = plan_of({ArcLeg{center, {rho, 0}, end, sign > 0}});
+    const double past = 2 * std::atan(0.25) + 9 * std::acos(-1.0) / 180;
+    const Point2 x{Rational(395 * std::cos(past)), Rational(sign * 395 * std::sin(past))};
+    const auto out = add_spur_toward(plan, f, x, margin, any, SpurShapes::also_along_arcs);
+    ASSERT_TRUE(out) << sign;
+    ASSERT_EQ(out->legs.size(), 3u);
+    EXPECT_EQ(out->legs[0], plan.legs[0]);
+    const auto& on = std::get<ArcLeg>(out->legs[1]);
+    EXPECT_EQ(on.center, center);
+    EXPECT_EQ(on.from, end);
+    EXPECT_EQ(on.ccw, sign > 0);
+    EXPECT_EQ(std::get<ArcLeg>(out->legs[2]), (ArcLeg{center, on.to, end, sign < 0}));
+    const Point2 tip = on.to;
+    EXPECT_EQ(squared_length(tip - center), rho * rho);
+    // The tip turned on past the end, not back.
+    EXPECT_GT(sign * cross(end - center, tip - center), 0);
+    const Vec2 radial{(tip.x - center.x) / rho, (tip.y - center.y) / rho};
+    const Vec2 heading{-sign * radial.y, sign * radial.x};
+    const Rational ahead = dot(x - tip, heading), across = dot(x - tip, radial);
+    EXPECT_LE(ahead, f / 2 - margin);
+    EXPECT_GE(ahead, f / 2 - margin - Rational(1, 100));
+    EXPECT_LE(abs(across), f / 2);
+    const auto reach = spur_reach(plan, f, x, margin, any, SpurShapes::also_along_arcs);
+    ASSERT_TRUE(reach);
+    EXPECT_GT(*reach, 12);
+    EXPECT_LT(*reach, 13);
+    // Straight spurs only (the first round of late spurs, and the gap
+    // repair): past the arc's end the point is left to the next leg.
+    EXPECT_FALSE(add_spur_toward(plan, f, x, margin, any));
+    EXPECT_EQ(add_spurs_toward(plan, f, {x}, margin).legs, plan.legs);
   }
 }
 
