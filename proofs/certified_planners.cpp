@@ -171,6 +171,8 @@ constexpr int kLateSpurMisses = 8;
 constexpr int kLateSpurMissesAfterHold = 5;
 constexpr std::size_t kLateSpurFailureEvaluations = 2000;
 const Rational kLateSpurStep{1, 10};
+/// Rounds of late spurs, each from the bracket the last one certified.
+constexpr int kLateSpurRounds = 3;
 
 /// The first failure of a plan at speed v, found exactly, or nothing when
 /// the plan is complete there (or the verdict is undecided: `complete`).
@@ -198,7 +200,7 @@ FailureAt failure_at(const Scenario& scenario, const Corridor& corridor, const T
 /// whose spur is shortest among those whose tip the UAV reaches by `due`
 /// at speed v; nullopt when none qualifies.
 std::optional<TeamPlan> with_late_spur(const Scenario& scenario, const TeamPlan& team, const Point2& x, const Rational& margin,
-                                       const Rational& v, double due) {
+                                       const Rational& v, double due, SpurShapes shapes) {
   Scenario at = scenario;
   at.v_uav = v;
   const double speed = v.convert_to<double>();
@@ -212,21 +214,21 @@ std::optional<TeamPlan> with_late_spur(const Scenario& scenario, const TeamPlan&
     };
   };
   for (std::size_t u = 0; u < team.size(); ++u) {
-    const auto reach = spur_reach(team.uavs[u], scenario.f, x, margin, in_time(u));
+    const auto reach = spur_reach(team.uavs[u], scenario.f, x, margin, in_time(u), shapes);
     if (reach && (!best || *reach < shortest)) best = u, shortest = *reach;
   }
   if (!best) return std::nullopt;
   TeamPlan out = team;
-  out.uavs[*best] = *add_spur_toward(team.uavs[*best], scenario.f, x, margin, in_time(*best));
+  out.uavs[*best] = *add_spur_toward(team.uavs[*best], scenario.f, x, margin, in_time(*best), shapes);
   return out;
 }
 
-/// lower_by_late_spurs (certified_planners.h) on a plan or team whose
-/// verdict is known; improves both in place and says so for the plan
-/// file's `searched` ("" when nothing changed).
-std::string add_late_spurs(const Scenario& scenario, const Corridor& corridor, TeamPlan& team, SpeedVerdict& verdict,
-                           const CertifiedPlanningOptions& options) {
-  if (!verdict.complete_at) return {};
+/// One round of lower_by_late_spurs (certified_planners.h) on a plan or
+/// team whose verdict is known, from just below its bracket; improves both
+/// in place. Whether it did.
+bool late_spur_round(const Scenario& scenario, const Corridor& corridor, TeamPlan& team, SpeedVerdict& verdict,
+                     const CertifiedPlanningOptions& options, int max_misses, SpurShapes shapes) {
+  if (!verdict.complete_at) return false;
   // The spurs since the last plan that held (`base`): each late point, its
   // margin and when it expires. A late strip moves its earliest point only
   // by the margin each spur (2 m on r1000), so a witness within f/4 of an
@@ -240,7 +242,7 @@ std::string add_late_spurs(const Scenario& scenario, const Corridor& corridor, T
   TeamPlan base = team, trial = team;
   std::optional<TeamPlan> held;
   Rational target = verdict.fails_at, held_at, step = kLateSpurStep;
-  for (int k = 0, misses = 0; k < kLateSpurVerifications && misses < (held ? kLateSpurMissesAfterHold : kLateSpurMisses) && target > 0;
+  for (int k = 0, misses = 0; k < kLateSpurVerifications && misses < (held ? kLateSpurMissesAfterHold : max_misses) && target > 0;
        ++k) {
     const FailureAt r = failure_at(scenario, corridor, trial, target, options);
     misses = r.complete ? 0 : misses + 1;
@@ -260,24 +262,56 @@ std::string add_late_spurs(const Scenario& scenario, const Corridor& corridor, T
     if (near != spurs.end()) {
       near->margin *= 2;
     } else {
-      spurs.push_back({x, repair_margin(scenario), r.failure->time.lo_rational().convert_to<double>()});
+      // Due at the witness's expiry, the upper end of the failure time: its
+      // lower end bounds every cell's, and on r200 was 136 s for a corner
+      // that expires at 193.6 s, so that no spur toward it qualified.
+      spurs.push_back({x, repair_margin(scenario), r.failure->time.hi_rational().convert_to<double>()});
     }
     TeamPlan next = base;
     for (const auto& spur : spurs) {
-      if (auto with = with_late_spur(scenario, next, spur.point, spur.margin, target, spur.due)) next = std::move(*with);
+      if (auto with = with_late_spur(scenario, next, spur.point, spur.margin, target, spur.due, shapes)) next = std::move(*with);
     }
     if (next == trial) break;  // no spur reaches the point in time
     trial = std::move(next);
   }
-  if (!held) return {};
+  if (!held) return false;
   const SpatialResult spatial = verify_spatial(corridor, *held, scenario.f);
   const SpeedVerdict v = speed_verdict(scenario, corridor, *held, spatial, held_at.convert_to<double>(), options);
-  if (!v.complete_at || *v.complete_at >= *verdict.complete_at) return {};
-  const std::string text = "; spurs toward the points it mapped late took the best from " + decimal(*verdict.complete_at) +
-                           " to " + decimal(*v.complete_at) + " m/s";
+  if (!v.complete_at || *v.complete_at >= *verdict.complete_at) return false;
   team = std::move(*held);
   verdict = v;
-  return text;
+  return true;
+}
+
+/// lower_by_late_spurs (certified_planners.h): rounds while they lower the
+/// speed, spurs along arcs allowed in all but a team's first. A round's
+/// target drops by 0.1, 0.2, 0.4, ... m/s once the plan holds, and the
+/// round ends at a target whose late points need more
+/// spurs than it allows, often far below the speed the plan that held
+/// turns out to need; the next round starts from the lower end of that
+/// plan's certified bracket (worst_alternating_chord: held at 24.913,
+/// failed at 24.113, bracketed at [24.731, 24.762]; the second round holds
+/// at 24.731 with one more spur). Each round is greedy, so which spurs it
+/// may fly changes where it ends: a team's first round flies straight
+/// spurs only (with arcs random's team of two kept 13.575 m/s, 13.55 with
+/// straight ones, and r800's of three went 6.9 -> 6.90625), one UAV's may
+/// fly along arcs from the first (r200 23.169 -> 23.150 m/s; after a
+/// straight round, arcs find nothing there; no single-UAV plan of the
+/// twelve scenarios got slower). Improves the plan in place and says so
+/// for the plan file's `searched` ("" when nothing changed).
+std::string add_late_spurs(const Scenario& scenario, const Corridor& corridor, TeamPlan& team, SpeedVerdict& verdict,
+                           const CertifiedPlanningOptions& options) {
+  if (!verdict.complete_at) return {};
+  const Rational before = *verdict.complete_at;
+  const SpurShapes first = team.size() == 1 ? SpurShapes::also_along_arcs : SpurShapes::straight;
+  bool lowered = late_spur_round(scenario, corridor, team, verdict, options, kLateSpurMisses, first);
+  for (int round = 1; round < kLateSpurRounds; ++round) {
+    if (!late_spur_round(scenario, corridor, team, verdict, options, kLateSpurMissesAfterHold, SpurShapes::also_along_arcs)) break;
+    lowered = true;
+  }
+  if (!lowered) return {};
+  return "; spurs toward the points it mapped late took the best from " + decimal(before) + " to " +
+         decimal(*verdict.complete_at) + " m/s";
 }
 
 /// The same for one UAV's plan.

@@ -100,8 +100,13 @@ struct LateSpurResult {
 /// of the outer edge at the first junction, which only the second
 /// traversal's end square maps, 0.1 s late, bound the plan at 25.66 m/s;
 /// spurs from the first traversal take it to 24.76. The last plan that
-/// held is bracketed again (to options.speed_tolerance); nullopt unless
-/// its certified speed is below bracket.hi. Choices are made in doubles,
+/// held is bracketed again (to options.speed_tolerance), and from that
+/// bracket's lower end another round starts (at most 3 rounds, 5 failed
+/// verifications in a row after the first) while they lower the speed:
+/// the second takes worst_alternating_chord to 24.75. In every round but a
+/// team's first, a point past an arc's end may get a spur along the arc
+/// (planner/gap_spurs.h): r200 23.169 -> 23.150. nullopt unless the
+/// certified speed is below bracket.hi. Choices are made in doubles,
 /// every verdict is exact. The plan must be gap-free.
 std::optional<LateSpurResult> lower_by_late_spurs(const Scenario& scenario, const TeamPlan& team, const SpeedBracket& bracket,
                                                   const CertifiedPlanningOptions& options = {});

@@ -387,6 +387,9 @@ TEST(CertifiedPlannersTest, LateSpursMapAStripInTimeThatOnlyTheLastLegMapsLate) 
     if (next < plan.legs.size() && std::get<LineLeg>(leg).to == std::get<LineLeg>(plan.legs[next]).to) ++next;
   }
   EXPECT_EQ(next, plan.legs.size());
+  // The rounds went on from each new bracket until one lowered nothing, so
+  // one more call finds nothing more.
+  EXPECT_FALSE(lower_by_late_spurs(sc, spurred, after->bracket).has_value());
 }
 
 // The same strip in a team of two, whose second UAV flies a short leg far
