@@ -9,6 +9,9 @@ namespace clm::approx {
 
 namespace {
 
+/// The least relative drop of the excess a flattening move must bring.
+constexpr double kFlatterBy = 1e-6;
+
 /// The distinct arc lengths of a route's stops, increasing.
 std::vector<double> columns_of(const Route& route) {
   std::vector<double> out;
@@ -18,20 +21,28 @@ std::vector<double> columns_of(const Route& route) {
   return out;
 }
 
-/// The model's least speed of finish(route) for trial routes that differ
-/// from the current one in one column. The cover state after every kEvery
-/// legs of the current route is kept, and a trial is flown on from the last
-/// kept state before its first changed leg. A trial whose first change
-/// comes after the current route's binding sample (the one with the
-/// largest D / e) was first covered cannot need less speed: that sample's
-/// D / e stays. It is priced at the current figure without flying it.
+/// The model's figures of finish(route) for trial routes that differ from
+/// the current one in one column: its least speed, and how much of the
+/// corridor is nearly as late as the binding sample (the area-weighted
+/// excess of D / e over (1 - band) times the least speed). The cover state
+/// after every kEvery legs of the current route is kept, and a trial is
+/// flown on from the last kept state before its first changed leg. A trial
+/// whose first change comes after every sample it could improve was first
+/// covered is priced at the current figures without flying it: after the
+/// binding sample (the one with the largest D / e) for the least speed,
+/// after the last sample of the excess for both.
 class IncrementalScore {
  public:
-  IncrementalScore(const CoverModel& model, const std::function<Route(const Route&)>& finish)
-      : model_(model), finish_(finish) {}
+  IncrementalScore(const CoverModel& model, const std::function<Route(const Route&)>& finish, double band)
+      : model_(model), finish_(finish), band_(band) {}
 
-  /// Makes `route` the current route; returns its least speed.
-  double reset(const Route& route) {
+  struct Figures {
+    double least_speed = 0;
+    double excess = 0;
+  };
+
+  /// Makes `route` the current route; returns its figures.
+  Figures reset(const Route& route) {
     legs_ = float_legs(model_.path(), finish_(route));
     states_.clear();
     before_.assign(1, 0.0);
@@ -41,27 +52,33 @@ class IncrementalScore {
       model_.append(state, legs_[i]);
       before_.push_back(state.flown);
     }
-    value_ = model_.least_speed(state);
+    current_.least_speed = model_.least_speed(state);
+    current_.excess = excess(state, current_.least_speed);
     binding_ = 0;
+    last_late_ = 0;
     double worst = -1;
+    const double floor = current_.least_speed * (1 - band_);
     for (std::size_t k = 0; k < state.distance.size(); ++k) {
       const double ratio = state.distance[k] / model_.samples()[k].expiry;
       if (ratio > worst) worst = ratio, binding_ = state.distance[k];
+      if (ratio > floor) last_late_ = std::max(last_late_, static_cast<double>(state.distance[k]));
     }
-    return value_;
+    return current_;
   }
 
-  /// The least speed of `trial`, or the current one when it cannot be lower.
-  double price(const Route& trial) const {
+  /// The figures of `trial`; the current ones where neither can be lower
+  /// (only the least speed's, with `excess_too` false).
+  Figures price(const Route& trial, bool excess_too) const {
     const std::vector<FloatLeg> legs = float_legs(model_.path(), finish_(trial));
     std::size_t i = 0;
     while (i < legs.size() && i < legs_.size() && same(legs[i], legs_[i])) ++i;
-    if (i == legs.size() && i == legs_.size()) return value_;
-    if (i < before_.size() && binding_ <= before_[i]) return value_;
+    if (i == legs.size() && i == legs_.size()) return current_;
+    if (i < before_.size() && (excess_too ? last_late_ : binding_) <= before_[i]) return current_;
     const std::size_t from = i / kEvery * kEvery;
     CoverState state = states_[from / kEvery];
     for (std::size_t j = from; j < legs.size(); ++j) model_.append(state, legs[j]);
-    return model_.least_speed(state);
+    const double least = model_.least_speed(state);
+    return {least, excess_too ? excess(state, current_.least_speed) : current_.excess};
   }
 
  private:
@@ -71,14 +88,26 @@ class IncrementalScore {
            a.center.x == b.center.x && a.center.y == b.center.y && a.rho == b.rho && a.psi0 == b.psi0 &&
            a.angle == b.angle && a.sign == b.sign && a.length == b.length;
   }
+  /// The area-weighted excess of D / e over (1 - band) times `least`.
+  double excess(const CoverState& state, double least) const {
+    const double floor = least * (1 - band_);
+    double out = 0;
+    for (std::size_t k = 0; k < state.distance.size(); ++k) {
+      const double ratio = state.distance[k] / model_.samples()[k].expiry;
+      if (ratio > floor) out += (ratio - floor) * model_.samples()[k].weight;
+    }
+    return out;
+  }
 
   const CoverModel& model_;
   const std::function<Route(const Route&)>& finish_;
+  double band_;
   std::vector<FloatLeg> legs_;
   std::vector<CoverState> states_;  // before legs 0, kEvery, 2 kEvery, ...
   std::vector<double> before_;      // length flown before each leg
-  double value_ = 0;
-  double binding_ = 0;  // D of the binding sample
+  Figures current_;
+  double binding_ = 0;    // D of the binding sample
+  double last_late_ = 0;  // largest D among the samples of the excess
 };
 
 }  // namespace
@@ -86,10 +115,10 @@ class IncrementalScore {
 std::optional<Route> polish_route(const CoverModel& model, const CoverModel* checker, const Scenario& scenario,
                                   const Route& route, const std::function<Route(const Route&)>& finish,
                                   const PolishOptions& options) {
-  IncrementalScore score(model, finish);
+  IncrementalScore score(model, finish, options.flatten_band);
   const double f = model.f(), d = model.path().length();
-  const double original = score.reset(route);
-  if (!std::isfinite(original)) return std::nullopt;
+  const IncrementalScore::Figures original = score.reset(route);
+  if (!std::isfinite(original.least_speed)) return std::nullopt;
   // The gap check between arc lengths a and b: a move changes coverage
   // within f of the column's old and new positions only (its traversal, the
   // ends of the moves along the path that meet it, the edge extensions).
@@ -100,34 +129,44 @@ std::optional<Route> polish_route(const CoverModel& model, const CoverModel* che
                                     static_cast<std::size_t>(std::max(0.0, b) / hs) + 1);
   };
   Route polished = route;
-  double best = original;
-  for (int pass = 0; pass < options.passes; ++pass) {
-    bool improved = false;
-    std::vector<double> columns = columns_of(polished);
-    for (std::size_t c = 0; c < columns.size(); ++c) {
-      const double lo = c > 0 ? columns[c - 1] : 0.0, hi = c + 1 < columns.size() ? columns[c + 1] : d;
-      bool moved = false;
-      for (std::size_t k = 0; k < 2 * options.steps.size() && !moved; ++k) {
-        const double from = columns[c], to = from + (k % 2 == 0 ? 1 : -1) * options.steps[k / 2] * f;
-        if (to <= lo + tolerance::kSearchPositionMeters || to >= hi - tolerance::kSearchPositionMeters) continue;
-        Route trial = polished;
-        double placed = to;
-        for (auto& stop : trial.stops) {
-          if (stop.s != from) continue;
-          stop = route_stop(scenario.path, model.path(), to, stop.offset);
-          placed = stop.s;
+  IncrementalScore::Figures best = original;
+  bool changed = false;
+  // Coordinate descent: each column in turn takes the first step (either
+  // way) that `better` accepts, for up to `passes` passes.
+  const auto descend = [&](int passes, bool flatten) {
+    const auto better = [&](const IncrementalScore::Figures& x) {
+      if (x.least_speed < best.least_speed - tolerance::kSearchScoreSlack) return true;
+      return flatten && x.least_speed <= best.least_speed + tolerance::kSearchScoreSlack && x.excess < best.excess * (1 - kFlatterBy);
+    };
+    for (int pass = 0; pass < passes; ++pass) {
+      bool improved = false;
+      std::vector<double> columns = columns_of(polished);
+      for (std::size_t c = 0; c < columns.size(); ++c) {
+        const double lo = c > 0 ? columns[c - 1] : 0.0, hi = c + 1 < columns.size() ? columns[c + 1] : d;
+        bool moved = false;
+        for (std::size_t k = 0; k < 2 * options.steps.size() && !moved; ++k) {
+          const double from = columns[c], to = from + (k % 2 == 0 ? 1 : -1) * options.steps[k / 2] * f;
+          if (to <= lo + tolerance::kSearchPositionMeters || to >= hi - tolerance::kSearchPositionMeters) continue;
+          Route trial = polished;
+          double placed = to;
+          for (auto& stop : trial.stops) {
+            if (stop.s != from) continue;
+            stop = route_stop(scenario.path, model.path(), to, stop.offset);
+            placed = stop.s;
+          }
+          if (!better(score.price(trial, flatten)) || !gap_free(trial, std::min(from, placed) - f, std::max(from, placed) + f)) continue;
+          polished = std::move(trial);
+          best = score.reset(polished);
+          columns[c] = placed;
+          moved = improved = changed = true;
         }
-        const double value = score.price(trial);
-        if (!(value < best - tolerance::kSearchScoreSlack) || !gap_free(trial, std::min(from, placed) - f, std::max(from, placed) + f)) continue;
-        polished = std::move(trial);
-        best = score.reset(polished);
-        columns[c] = placed;
-        moved = improved = true;
       }
+      if (!improved) break;
     }
-    if (!improved) break;
-  }
-  if (!(best < original - tolerance::kSearchScoreSlack)) return std::nullopt;
+  };
+  descend(options.passes, false);
+  if (options.flatten_band > 0) descend(options.flatten_passes, true);
+  if (!changed) return std::nullopt;
   return polished;
 }
 

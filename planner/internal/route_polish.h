@@ -25,6 +25,16 @@ struct PolishOptions {
   std::vector<double> steps = {1.0 / 25, 1.0 / 50, 1.0 / 100};
   /// Passes over all columns (a pass that improves nothing ends it).
   int passes = 3;
+  /// Then a second descent (`flatten_passes` passes) that also takes moves
+  /// which keep the least speed and lower the area-weighted excess of D / e
+  /// over (1 - flatten_band) times it: the samples nearly as late as the
+  /// binding one. A plain descent stops where lowering the binding sample
+  /// makes another one the worse; flattening the others first opens moves
+  /// for the binding one again (r200: the model's 23.094 m/s -> 22.983,
+  /// certified 23.194 -> 23.094 before late spurs), and leaves the plan
+  /// slack that late spurs can spend. 0: no second descent.
+  double flatten_band = 0.02;
+  int flatten_passes = 6;
 };
 
 /// A column is the set of stops that share one arc length (the ends of a

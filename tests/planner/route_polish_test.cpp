@@ -1,7 +1,10 @@
 // Polishing a searched route (planner/internal/route_polish.h): the
 // polished route needs less speed by the model, and its exact plan is
 // gap-free by the exact spatial verifier (not by the polish's own gap
-// check); without that check the same polish opens a gap.
+// check); without that check the same polish opens a gap. The flattening
+// descent ends no worse by the model than the plain one, and strictly
+// better in least speed or in how much area is nearly as late as the
+// binding sample (that excess recomputed here from the samples).
 
 #include "planner/internal/route_polish.h"
 
@@ -11,17 +14,20 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 namespace clm::approx {
 namespace {
 
 struct Polished {
   double before = 0, after = 0;
   Certainty gap_free = Certainty::undecided;
+  Route route;
 };
 
 /// The beam's best route over `sc`, polished (with the gap check on a grid
 /// of f/200, or none); nothing when the polish finds no better route.
-std::optional<Polished> polish_best(const Scenario& sc, bool gap_check) {
+std::optional<Polished> polish_best(const Scenario& sc, bool gap_check, const PolishOptions& options = {}) {
   const CoverModel model(sc, sc.f.convert_to<double>() / 25), checker(sc, sc.f.convert_to<double>() / 200);
   RouteSearchOptions o;
   o.beam_width = 16;
@@ -29,9 +35,10 @@ std::optional<Polished> polish_best(const Scenario& sc, bool gap_check) {
   const auto found = search_routes(model, sc, o);
   if (found.empty()) return std::nullopt;
   const auto finish = [&](const Route& r) { return with_edge_extensions(sc.path, model.path(), sc.w, sc.f, r); };
-  const auto polished = polish_route(model, gap_check ? &checker : nullptr, sc, found.front().route, finish);
+  const auto polished = polish_route(model, gap_check ? &checker : nullptr, sc, found.front().route, finish, options);
   if (!polished) return std::nullopt;
   Polished out;
+  out.route = finish(*polished);
   out.before = evaluate_route(model, finish(found.front().route), sc.v_uav.convert_to<double>()).least_speed;
   out.after = evaluate_route(model, finish(*polished), sc.v_uav.convert_to<double>()).least_speed;
   const Corridor corridor(sc.path, sc.w);
@@ -50,6 +57,35 @@ TEST(RoutePolish, NeedsLessSpeedByTheModelAndLeavesNoGap) {
   ASSERT_TRUE(polished.has_value());
   EXPECT_LT(polished->after, polished->before);
   EXPECT_EQ(polished->gap_free, Certainty::yes);
+}
+
+/// The area-weighted excess of D / e over (1 - band) times `least` on the
+/// f/25 grid, from the samples' first-cover distances.
+double excess_of(const Scenario& sc, const Route& route, double least, double band) {
+  const CoverModel model(sc, sc.f.convert_to<double>() / 25);
+  CoverState state = model.empty_state();
+  model.append(state, float_legs(model.path(), route));
+  double out = 0;
+  for (std::size_t k = 0; k < model.samples().size(); ++k) {
+    const double ratio = state.distance[k] / model.samples()[k].expiry;
+    out += std::max(0.0, ratio - least * (1 - band)) * model.samples()[k].weight;
+  }
+  return out;
+}
+
+TEST(RoutePolish, FlatteningEndsLexicographicallyBelowThePlainDescent) {
+  PolishOptions plain;
+  plain.flatten_band = 0;
+  PolishOptions flat;
+  const auto a = polish_best(half_turn(), true, plain), b = polish_best(half_turn(), true, flat);
+  ASSERT_TRUE(a.has_value());
+  ASSERT_TRUE(b.has_value());
+  EXPECT_EQ(b->gap_free, Certainty::yes);
+  EXPECT_LE(b->after, a->after + 1e-9);
+  const double band = flat.flatten_band;
+  const bool lower = b->after < a->after - 1e-9;
+  const bool flatter = excess_of(half_turn(), b->route, b->after, band) < excess_of(half_turn(), a->route, b->after, band);
+  EXPECT_TRUE(lower || flatter) << "plain " << a->after << ", flattened " << b->after;
 }
 
 // The scoring grid (f/25) does not see every sliver a moved column opens;
