@@ -305,6 +305,9 @@ std::string add_late_spurs(const Scenario& scenario, const Corridor& corridor, T
   const Rational before = *verdict.complete_at;
   const SpurShapes first = team.size() == 1 ? SpurShapes::also_along_arcs : SpurShapes::straight;
   bool lowered = late_spur_round(scenario, corridor, team, verdict, options, kLateSpurMisses, first);
+  // A first round that flew arcs too and found nothing would only be
+  // repeated from the same bracket, with fewer misses allowed.
+  if (!lowered && first == SpurShapes::also_along_arcs) return {};
   for (int round = 1; round < kLateSpurRounds; ++round) {
     if (!late_spur_round(scenario, corridor, team, verdict, options, kLateSpurMissesAfterHold, SpurShapes::also_along_arcs)) break;
     lowered = true;
