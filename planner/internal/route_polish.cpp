@@ -53,7 +53,7 @@ class IncrementalScore {
       before_.push_back(state.flown);
     }
     current_.least_speed = model_.least_speed(state);
-    current_.excess = excess(state, current_.least_speed);
+    current_.excess = 0;
     binding_ = 0;
     last_late_ = 0;
     double worst = -1;
@@ -61,7 +61,9 @@ class IncrementalScore {
     for (std::size_t k = 0; k < state.distance.size(); ++k) {
       const double ratio = state.distance[k] / model_.samples()[k].expiry;
       if (ratio > worst) worst = ratio, binding_ = state.distance[k];
-      if (ratio > floor) last_late_ = std::max(last_late_, static_cast<double>(state.distance[k]));
+      if (ratio <= floor) continue;
+      current_.excess += (ratio - floor) * model_.samples()[k].weight;
+      last_late_ = std::max(last_late_, static_cast<double>(state.distance[k]));
     }
     return current_;
   }
