@@ -28,7 +28,9 @@ set(clm_slow_tests
     "DataScenarios/GoldenReport.VerifyPrintsTheCheckedReport/worst_single_arc_chord  # GetParam() = \"worst_single_arc_chord\"" 23
     "FailureTimeline.ChordWorstCaseMatchesTheModelAtEventTimes" 25
     "Theorem3.ClmCertifiedOnEveryScenario" 21
-    "RoutePolish.NeedsLessSpeedByTheModelAndLeavesNoGap" 15)
+    "RoutePolish.NeedsLessSpeedByTheModelAndLeavesNoGap" 15
+    "RoutePolish.BlocksOfTwoColumnsEndBelowSingleColumnMoves" 15
+    "RoutePolish.FlatteningEndsLexicographicallyBelowThePlainDescent" 15)
 list(LENGTH clm_slow_tests count)
 math(EXPR last "${count} - 1")
 foreach(i RANGE 0 ${last} 2)

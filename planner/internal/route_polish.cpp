@@ -133,8 +133,42 @@ std::optional<Route> polish_route(const CoverModel& model, const CoverModel* che
   Route polished = route;
   IncrementalScore::Figures best = original;
   bool changed = false;
-  // Coordinate descent: each column in turn takes the first step (either
-  // way) that `better` accepts, for up to `passes` passes.
+  // The columns c, ..., c + width - 1 shifted together by the first step
+  // (either way) that `better` accepts and the gap check passes, staying
+  // between the columns beside them: polished, best and score follow. Their
+  // new arc lengths, or nothing.
+  const auto move_block = [&](const std::vector<double>& columns, std::size_t c, std::size_t width, const auto& better,
+                              bool flatten) -> std::optional<std::vector<double>> {
+    const std::size_t e = c + width - 1;
+    const double lo = c > 0 ? columns[c - 1] : 0.0, hi = e + 1 < columns.size() ? columns[e + 1] : d;
+    for (std::size_t k = 0; k < 2 * options.steps.size(); ++k) {
+      const double delta = (k % 2 == 0 ? 1 : -1) * options.steps[k / 2] * f;
+      if (columns[c] + delta <= lo + tolerance::kSearchPositionMeters || columns[e] + delta >= hi - tolerance::kSearchPositionMeters) {
+        continue;
+      }
+      Route trial = polished;
+      // Where each column's stops land (route_stop snaps the arc length:
+      // every stop of a column is placed from the same target).
+      std::vector<double> placed(width);
+      for (std::size_t j = 0; j < width; ++j) placed[j] = columns[c + j] + delta;
+      const auto first = columns.begin() + static_cast<std::ptrdiff_t>(c);
+      for (auto& stop : trial.stops) {
+        const auto j = static_cast<std::size_t>(std::find(first, first + static_cast<std::ptrdiff_t>(width), stop.s) - first);
+        if (j == width) continue;
+        stop = route_stop(scenario.path, model.path(), columns[c + j] + delta, stop.offset);
+        placed[j] = stop.s;
+      }
+      const double a = std::min(columns[c], placed.front()) - f, b = std::max(columns[e], placed.back()) + f;
+      if (!better(score.price(trial, flatten)) || !gap_free(trial, a, b)) continue;
+      polished = std::move(trial);
+      best = score.reset(polished);
+      return placed;
+    }
+    return std::nullopt;
+  };
+  // Coordinate descent: each column in turn, then (but when flattening)
+  // each block of two, ..., takes the first step (either way) that `better`
+  // accepts, for up to `passes` passes.
   const auto descend = [&](int passes, bool flatten) {
     const auto better = [&](const IncrementalScore::Figures& x) {
       if (x.least_speed < best.least_speed - tolerance::kSearchScoreSlack) return true;
@@ -143,24 +177,13 @@ std::optional<Route> polish_route(const CoverModel& model, const CoverModel* che
     for (int pass = 0; pass < passes; ++pass) {
       bool improved = false;
       std::vector<double> columns = columns_of(polished);
-      for (std::size_t c = 0; c < columns.size(); ++c) {
-        const double lo = c > 0 ? columns[c - 1] : 0.0, hi = c + 1 < columns.size() ? columns[c + 1] : d;
-        bool moved = false;
-        for (std::size_t k = 0; k < 2 * options.steps.size() && !moved; ++k) {
-          const double from = columns[c], to = from + (k % 2 == 0 ? 1 : -1) * options.steps[k / 2] * f;
-          if (to <= lo + tolerance::kSearchPositionMeters || to >= hi - tolerance::kSearchPositionMeters) continue;
-          Route trial = polished;
-          double placed = to;
-          for (auto& stop : trial.stops) {
-            if (stop.s != from) continue;
-            stop = route_stop(scenario.path, model.path(), to, stop.offset);
-            placed = stop.s;
-          }
-          if (!better(score.price(trial, flatten)) || !gap_free(trial, std::min(from, placed) - f, std::max(from, placed) + f)) continue;
-          polished = std::move(trial);
-          best = score.reset(polished);
-          columns[c] = placed;
-          moved = improved = changed = true;
+      const std::size_t widths = flatten ? 1 : options.block_columns;
+      for (std::size_t width = 1; width <= widths; ++width) {
+        for (std::size_t c = 0; c + width <= columns.size(); ++c) {
+          const auto placed = move_block(columns, c, width, better, flatten);
+          if (!placed) continue;
+          std::copy(placed->begin(), placed->end(), columns.begin() + static_cast<std::ptrdiff_t>(c));
+          improved = changed = true;
         }
       }
       if (!improved) break;

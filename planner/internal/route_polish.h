@@ -25,6 +25,16 @@ struct PolishOptions {
   std::vector<double> steps = {1.0 / 25, 1.0 / 50, 1.0 / 100};
   /// Passes over all columns (a pass that improves nothing ends it).
   int passes = 3;
+  /// Each pass of the plain descent moves single columns, then blocks of
+  /// up to this many adjacent columns shifted together (a traversal with
+  /// the step beside it, a lane's turn with the lane change): where no
+  /// single column can make the binding sample earlier, a block often can
+  /// (r200 certified 23.094 -> 22.944 m/s before late spurs;
+  /// worst_alternating_chord 24.15 -> 23.40 after them). The flattening
+  /// descent moves single columns only: blocks there too cost random 112
+  /// against 93 s of planning and 24.606 against 24.575 m/s, spiral 123
+  /// against 103 s for the same plan. 1: single columns only.
+  std::size_t block_columns = 2;
   /// Then a second descent (`flatten_passes` passes) that also takes moves
   /// which keep the least speed and lower the area-weighted excess of D / e
   /// over (1 - flatten_band) times it: the samples nearly as late as the
@@ -39,11 +49,11 @@ struct PolishOptions {
 
 /// A column is the set of stops that share one arc length (the ends of a
 /// traversal, a step between lanes, the turn of a lane). Coordinate
-/// descent: each column in turn moves by the first step (either way) that
-/// lowers `model`'s least speed of finish(route), stays between its
-/// neighbouring columns and passes the gap check: finish(route) leaves no
-/// sample of `checker` uncovered within f of the column's old and new
-/// positions.
+/// descent: each column in turn, then each block of adjacent columns,
+/// moves by the first step (either way) that lowers `model`'s least speed
+/// of finish(route), stays between its neighbouring columns and passes the
+/// gap check: finish(route) leaves no sample of `checker` uncovered within
+/// f of the moved columns' old and new positions.
 /// The scoring grid (f/25) misses slivers a moved traversal opens: on r200
 /// a strip 1 m wide along the start line and 0.5 m slivers on the outer
 /// edge, which the exact verifier then rejected; a checker on a grid of

@@ -4,7 +4,8 @@
 // check); without that check the same polish opens a gap. The flattening
 // descent ends no worse by the model than the plain one, and strictly
 // better in least speed or in how much area is nearly as late as the
-// binding sample (that excess recomputed here from the samples).
+// binding sample (that excess recomputed here from the samples). Moving
+// blocks of two columns ends lower than moving single columns.
 
 #include "planner/internal/route_polish.h"
 
@@ -86,6 +87,18 @@ TEST(RoutePolish, FlatteningEndsLexicographicallyBelowThePlainDescent) {
   const bool lower = b->after < a->after - 1e-9;
   const bool flatter = excess_of(half_turn(), b->route, b->after, band) < excess_of(half_turn(), a->route, b->after, band);
   EXPECT_TRUE(lower || flatter) << "plain " << a->after << ", flattened " << b->after;
+}
+
+// Shifting two adjacent columns together reaches routes that single-column
+// moves cannot: the polish with blocks of two ends lower by the model.
+TEST(RoutePolish, BlocksOfTwoColumnsEndBelowSingleColumnMoves) {
+  PolishOptions single;
+  single.block_columns = 1;
+  const auto a = polish_best(half_turn(), true, single), b = polish_best(half_turn(), true);
+  ASSERT_TRUE(a.has_value());
+  ASSERT_TRUE(b.has_value());
+  EXPECT_EQ(b->gap_free, Certainty::yes);
+  EXPECT_LT(b->after, a->after - 1e-9) << "single columns " << a->after << ", blocks " << b->after;
 }
 
 // The scoring grid (f/25) does not see every sliver a moved column opens;
