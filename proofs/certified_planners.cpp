@@ -166,6 +166,11 @@ const PlanCandidate* find_origin(const PlanSearchResult& search, const std::stri
 /// and the first step below a speed it holds at.
 constexpr int kLateSpurVerifications = 12;
 constexpr int kLateSpurMisses = 8;
+/// ... before one UAV's first hold: on spiral and random the 6th to 8th
+/// misses held nowhere (planning 113 -> 100 s and 105 -> 92 s, the same
+/// plans); where spurs pay, the first hold came after at most 3 (r200,
+/// worst_alternating_chord). Teams keep 8 (not measured again).
+constexpr int kLateSpurMissesOneUav = 5;
 /// ... once the plan has held at some target: on spiral the 8 failures
 /// after its one hold cost 40 s and held nowhere (planning 121 s).
 constexpr int kLateSpurMissesAfterHold = 5;
@@ -304,7 +309,8 @@ std::string add_late_spurs(const Scenario& scenario, const Corridor& corridor, T
   if (!verdict.complete_at) return {};
   const Rational before = *verdict.complete_at;
   const SpurShapes first = team.size() == 1 ? SpurShapes::also_along_arcs : SpurShapes::straight;
-  bool lowered = late_spur_round(scenario, corridor, team, verdict, options, kLateSpurMisses, first);
+  const int misses = team.size() == 1 ? kLateSpurMissesOneUav : kLateSpurMisses;
+  bool lowered = late_spur_round(scenario, corridor, team, verdict, options, misses, first);
   // A first round that flew arcs too and found nothing would only be
   // repeated from the same bracket, with fewer misses allowed.
   if (!lowered && first == SpurShapes::also_along_arcs) return {};
