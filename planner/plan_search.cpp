@@ -222,8 +222,22 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
         return a.least_speed < b.least_speed;
       });
       const approx::CoverModel& scoring = fine.samples().size() <= kFinePolishMaxSamples ? fine : coarse;
-      if (auto polished = approx::polish_route(scoring, checker.get(), scenario, best->route, extended)) {
+      // Copied: inserting into `found` invalidates `best`.
+      const approx::Route start = best->route;
+      if (auto polished = approx::polish_route(scoring, checker.get(), scenario, start, extended)) {
         found.insert(found.begin(), approx::evaluate_route(coarse, *polished, v));
+      }
+      // The descent is greedy, and with blocks it can end worse than with
+      // single columns only (worst_single_arc_chord certified 26.08 against
+      // 25.86 m/s): on the fine grid both routes are kept, at 4-12 s more
+      // (r400 55 -> 67 s); on the coarse grid (random, spiral) a second
+      // polish would cost 40-60 s.
+      if (&scoring == &fine) {
+        approx::PolishOptions single;
+        single.block_columns = 1;
+        if (auto polished = approx::polish_route(scoring, checker.get(), scenario, start, extended, single)) {
+          found.insert(found.begin(), approx::evaluate_route(coarse, *polished, v));
+        }
       }
     }
     return found;
