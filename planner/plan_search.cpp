@@ -224,7 +224,11 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
       const approx::CoverModel& scoring = fine.samples().size() <= kFinePolishMaxSamples ? fine : coarse;
       // Copied: inserting into `found` invalidates `best`.
       const approx::Route start = best->route;
-      if (auto polished = approx::polish_route(scoring, checker.get(), scenario, start, extended)) {
+      // On the coarse grid no plain descent after flattening: it cost random
+      // 92 -> 124 s of planning for the same plan.
+      approx::PolishOptions polish;
+      if (&scoring == &coarse) polish.passes_after_flattening = 0;
+      if (auto polished = approx::polish_route(scoring, checker.get(), scenario, start, extended, polish)) {
         found.insert(found.begin(), approx::evaluate_route(coarse, *polished, v));
       }
       // The descent is greedy, and with blocks it can end worse than with

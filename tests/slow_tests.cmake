@@ -30,7 +30,8 @@ set(clm_slow_tests
     "Theorem3.ClmCertifiedOnEveryScenario" 21
     "RoutePolish.NeedsLessSpeedByTheModelAndLeavesNoGap" 15
     "RoutePolish.BlocksOfTwoColumnsEndBelowSingleColumnMoves" 15
-    "RoutePolish.FlatteningEndsLexicographicallyBelowThePlainDescent" 15)
+    "RoutePolish.FlatteningEndsLexicographicallyBelowThePlainDescent" 15
+    "RoutePolish.APlainDescentAfterFlatteningEndsLower" 10)
 list(LENGTH clm_slow_tests count)
 math(EXPR last "${count} - 1")
 foreach(i RANGE 0 ${last} 2)

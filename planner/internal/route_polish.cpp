@@ -190,7 +190,10 @@ std::optional<Route> polish_route(const CoverModel& model, const CoverModel* che
     }
   };
   descend(options.passes, false);
-  if (options.flatten_band > 0) descend(options.flatten_passes, true);
+  if (options.flatten_band > 0) {
+    descend(options.flatten_passes, true);
+    descend(options.passes_after_flattening, false);
+  }
   if (!changed) return std::nullopt;
   return polished;
 }

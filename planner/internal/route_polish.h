@@ -45,6 +45,11 @@ struct PolishOptions {
   /// slack that late spurs can spend. 0: no second descent.
   double flatten_band = 0.02;
   int flatten_passes = 6;
+  /// After flattening, the plain descent again (blocks included) for up to
+  /// this many passes: flattening leaves moves open that lower the binding
+  /// sample (worst_single_arc certified 25.475 -> 25.406 m/s, r400 23.663
+  /// -> 23.619; blocks of three as well gained r400 0.006 more). 0: none.
+  int passes_after_flattening = 3;
 };
 
 /// A column is the set of stops that share one arc length (the ends of a

@@ -5,7 +5,8 @@
 // descent ends no worse by the model than the plain one, and strictly
 // better in least speed or in how much area is nearly as late as the
 // binding sample (that excess recomputed here from the samples). Moving
-// blocks of two columns ends lower than moving single columns.
+// blocks of two columns ends lower than moving single columns, and a plain
+// descent after flattening lower than none.
 
 #include "planner/internal/route_polish.h"
 
@@ -28,10 +29,15 @@ struct Polished {
 
 /// The beam's best route over `sc`, polished (with the gap check on a grid
 /// of f/200, or none); nothing when the polish finds no better route.
-std::optional<Polished> polish_best(const Scenario& sc, bool gap_check, const PolishOptions& options = {}) {
+std::optional<Polished> polish_best(const Scenario& sc, bool gap_check, const PolishOptions& options = {},
+                                    bool lane_blocks = false) {
   const CoverModel model(sc, sc.f.convert_to<double>() / 25), checker(sc, sc.f.convert_to<double>() / 200);
   RouteSearchOptions o;
   o.beam_width = 16;
+  if (lane_blocks) {
+    o.lane_block_lengths = {1.0, 1.5, 2.0, 3.0, 4.0};
+    o.lane_block_max_radius = sc.w.convert_to<double>();
+  }
   o.offsets = default_offsets(sc, false);
   const auto found = search_routes(model, sc, o);
   if (found.empty()) return std::nullopt;
@@ -99,6 +105,23 @@ TEST(RoutePolish, BlocksOfTwoColumnsEndBelowSingleColumnMoves) {
   ASSERT_TRUE(b.has_value());
   EXPECT_EQ(b->gap_free, Certainty::yes);
   EXPECT_LT(b->after, a->after - 1e-9) << "single columns " << a->after << ", blocks " << b->after;
+}
+
+// Flattening opens moves for the binding sample that the plain descent
+// after it takes: with it the polish ends lower by the model.
+TEST(RoutePolish, APlainDescentAfterFlatteningEndsLower) {
+  PolishOptions without;
+  without.passes_after_flattening = 0;
+  // data/worst_single_arc.json: 143 deg of radius w/2.
+  const Scenario sc{"single arc",
+                    Path({0, 0}, {1, 0}, {ArcPiece{200, Turn::left, Rational(1), std::nullopt},
+                                          ArcPiece{200, Turn::left, Rational(1, 2), std::nullopt}}),
+                    400, 100, 5, 25};
+  const auto a = polish_best(sc, true, without, true), b = polish_best(sc, true, {}, true);
+  ASSERT_TRUE(a.has_value());
+  ASSERT_TRUE(b.has_value());
+  EXPECT_EQ(b->gap_free, Certainty::yes);
+  EXPECT_LT(b->after, a->after - 1e-9) << "without " << a->after << ", with " << b->after;
 }
 
 // The scoring grid (f/25) does not see every sliver a moved column opens;
