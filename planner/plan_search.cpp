@@ -44,6 +44,10 @@ const std::vector<std::size_t> kLaneBlockBeamWidths = {96};
 /// and worst_alternating_chord (40) the wider beam found nothing better and
 /// cost 9 and 94 s of CPU.
 constexpr std::size_t kWideBeamMaxTightArcs = 4;
+/// Lane blocks are proposed on arcs of radius at most this times w: on
+/// random's arc of radius 5/4 w they take its least speed 24.575 -> 24.4625
+/// m/s (certified); on r600 (3/2 w) they gained nothing.
+constexpr double kLaneBlockMaxRadiusOverW = 1.25;
 
 std::vector<approx::FloatLeg> float_legs_of(const Plan& plan) {
   std::vector<approx::FloatLeg> out;
@@ -176,10 +180,10 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
   options.offsets = approx::default_offsets(scenario, objective == approx::SearchObjective::timely_area);
   if (objective == approx::SearchObjective::timely_area) options.skip_factors = {1.5, 2.0};
   if (objective == approx::SearchObjective::least_speed) {
-    // Lane blocks on tight curves (radius at most w: the corridor there is
-    // (nearly) a half-disc and traversals across it fan out).
+    // Lane blocks on tight curves (the corridor there is (nearly) a
+    // half-disc and traversals across it fan out).
     options.lane_block_lengths = kLaneBlockLengths;
-    options.lane_block_max_radius = scenario.w.convert_to<double>();
+    options.lane_block_max_radius = kLaneBlockMaxRadiusOverW * scenario.w.convert_to<double>();
   }
   // Junction skips (on by default) and their outer-edge extensions for both
   // objectives: with the coverage score of route_search.cpp (given-up
@@ -246,9 +250,18 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
     }
     return found;
   };
-  std::size_t tight_arcs = 0;
-  for (const auto& piece : coarse.path().pieces()) tight_arcs += piece.arc && piece.radius <= options.lane_block_max_radius;
-  const bool tight = tight_arcs > 0, wide = tight && tight_arcs <= kWideBeamMaxTightArcs;
+  // Lane blocks proposed somewhere (tight), and the wider beams on paths of
+  // few such arcs of radius at most w (the arcs up to 5/4 w not counted:
+  // random's fifth would take the wider beams away, 24.58 -> 26.42 m/s).
+  const double w = scenario.w.convert_to<double>();
+  std::size_t arcs_within_w = 0;
+  bool tight = false;
+  for (const auto& piece : coarse.path().pieces()) {
+    if (!piece.arc || piece.radius > options.lane_block_max_radius) continue;
+    tight = true;
+    arcs_within_w += piece.radius <= w;
+  }
+  const bool wide = arcs_within_w > 0 && arcs_within_w <= kWideBeamMaxTightArcs;
   // The beams, each searched twice (search_twice), run at once in up to
   // `workers` processes; their routes are the same as one after another.
   std::vector<approx::RouteSearchTask> tasks;
@@ -307,7 +320,7 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
       "staircase routes in path coordinates (traversals across the path at chosen positions, ending at offsets " +
       std::string(objective == approx::SearchObjective::timely_area ? "f/2" : "f") +
       " apart, so partial traversals and narrower bands; transits and lanes along it" +
-      std::string(options.lane_block_lengths.empty() ? "" : "; lane blocks, forward and back, on arcs of radius at most w") +
+      std::string(options.lane_block_lengths.empty() ? "" : "; lane blocks, forward and back, on arcs of radius at most 5/4 w") +
       std::string(objective == approx::SearchObjective::least_speed || !tight
                       ? "; on arcs, traversals joined by a transfer along an edge spaced by the chord inside the band it maps"
                       : "") +
