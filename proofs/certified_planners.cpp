@@ -152,6 +152,14 @@ CoverageVerdict certify_coverage(const Scenario& scenario, const Corridor& corri
 /// max-coverage also verifies least-speed's plan once the coverage search's
 /// best certified coverage reaches this percent.
 const Rational kLeastSpeedFromPercent = 95;
+/// From v_uav at this times (w/f) v_gv on, max-coverage plans least-speed's
+/// plan first, and when that is complete at v_uav returns it without its
+/// own search. least-speed's plans of data/ are complete from 0.99-1.28
+/// times (w/f) v_gv, while the coverage search there can stop short:
+/// worst_alternating_chord at 25 m/s (1.17 times) certified 92.8 %, below
+/// kLeastSpeedFromPercent, though least-speed's plan is complete from 23.41
+/// m/s; random at 25 m/s took 142 s, both searches.
+const Rational kLeastSpeedFirstFromAreaRate{23, 20};
 
 const PlanCandidate* find_origin(const PlanSearchResult& search, const std::string& origin) {
   for (const auto& c : search.candidates) {
@@ -428,14 +436,38 @@ Plan LeastSpeedPlanner::plan(const Scenario& scenario) const {
 
 Plan MaxCoveragePlanner::plan(const Scenario& scenario) const {
   const Corridor corridor(scenario.path, scenario.w);
-  const PlanSearchResult search = max_coverage_candidates(scenario, options_.workers);
   Plan base = ClmCertifiedPlanner().plan(scenario);
   const CoverageVerdict base_verdict = certify_coverage(scenario, corridor, base, options_, GapRepair::off);
 
   std::optional<Plan> best;
   CoverageVerdict best_verdict;
   std::size_t verified = 0;
-  std::string rejected;
+  std::string rejected, origin;
+  const auto lo_of = [](const CoverageVerdict& v) { return v.percent ? v.percent->first : Rational(-1); };
+  bool least_speed_tried = false;
+  const auto try_least_speed = [&] {
+    least_speed_tried = true;
+    Plan plan = LeastSpeedPlanner(options_).plan(scenario);
+    plan.claims = {};
+    ++verified;
+    CoverageVerdict v = certify_coverage(scenario, corridor, plan, options_, GapRepair::off);
+    if (v.percent && v.percent->first > std::max(lo_of(best_verdict), lo_of(base_verdict))) {
+      best = std::move(plan);
+      best_verdict = v;
+      origin = "least-speed's plan; ";
+    }
+  };
+  // Where clm-certified's plan is complete nothing can cover more, and no
+  // search runs (r800 at 25 m/s: 37 s with both searches, for its plan).
+  // Fast enough, least-speed's plan first: complete, it is the answer and
+  // the coverage search is not run.
+  const bool base_complete = base_verdict.complete;
+  const bool fast = !scenario.horizon && !base_complete &&
+                    scenario.v_uav >= kLeastSpeedFirstFromAreaRate * scenario.w / scenario.f * scenario.v_gv;
+  if (fast) try_least_speed();
+  const bool skip_search = base_complete || (best && best_verdict.complete);
+  const PlanSearchResult search = skip_search ? PlanSearchResult{} : max_coverage_candidates(scenario, options_.workers);
+
   const double base_lo = base_verdict.percent ? base_verdict.percent->first.convert_to<double>() : -1;
   for (const auto& c : search.candidates) {
     if (c.origin == "clm-certified") continue;
@@ -453,6 +485,7 @@ Plan MaxCoveragePlanner::plan(const Scenario& scenario) const {
     if (!best_verdict.percent || v.percent->first > best_verdict.percent->first) {
       best = std::move(plan);
       best_verdict = v;
+      origin.clear();
     }
   }
   // Near complete, least-speed's plan may be complete at v_uav: its search
@@ -460,22 +493,12 @@ Plan MaxCoveragePlanner::plan(const Scenario& scenario) const {
   // r200 at 25 m/s the coverage search's best is 97.9 %, least-speed's plan
   // complete from 23.86 m/s). It costs least-speed's planning time, so only
   // from kLeastSpeedFromPercent on.
-  const auto lo_of = [](const CoverageVerdict& v) { return v.percent ? v.percent->first : Rational(-1); };
   const Rational so_far = std::max(lo_of(best_verdict), lo_of(base_verdict));
-  std::string origin;
-  if (!search.candidates.empty() && so_far >= kLeastSpeedFromPercent && so_far < 100) {
-    Plan plan = LeastSpeedPlanner(options_).plan(scenario);
-    plan.claims = {};
-    ++verified;
-    CoverageVerdict v = certify_coverage(scenario, corridor, plan, options_, GapRepair::off);
-    if (v.percent && v.percent->first > so_far) {
-      best = std::move(plan);
-      best_verdict = v;
-      origin = "least-speed's plan; ";
-    }
+  if (!least_speed_tried && !search.candidates.empty() && so_far >= kLeastSpeedFromPercent && so_far < 100) {
+    try_least_speed();
   }
 
-  const bool searched = !search.candidates.empty();
+  const bool searched = !search.candidates.empty() || (skip_search && !base_complete);
   const bool wins = best && (!base_verdict.percent || best_verdict.percent->first > base_verdict.percent->first);
   Plan out = wins ? *best : base;
   const CoverageVerdict& verdict = wins ? best_verdict : base_verdict;
@@ -484,8 +507,16 @@ Plan MaxCoveragePlanner::plan(const Scenario& scenario) const {
   claims.objective = "certified coverage percent at v_uav = " + to_exact_string(scenario.v_uav) +
                      " m/s (lower end of an enclosure at most " + to_exact_string(options_.coverage_tolerance) +
                      " percentage points wide)";
-  claims.searched = searched ? search.summary.family + "; " + std::to_string(verified) + " candidates verified exactly"
-                             : "nothing (the search plans for horizon \"full\" only)";
+  const std::string first_text = fast ? "least-speed's plan first (v_uav at least " +
+                                             to_exact_string(kLeastSpeedFirstFromAreaRate) + " (w/f) v_gv)" +
+                                             (skip_search ? ", complete, so no coverage search" : std::string())
+                                       : std::string();
+  claims.searched = base_complete ? "nothing: clm-certified's plan is complete at v_uav"
+                    : !searched   ? "nothing (the search plans for horizon \"full\" only)"
+                    : skip_search
+                        ? first_text + "; " + std::to_string(verified) + " candidates verified exactly"
+                        : (fast ? first_text + "; " : std::string()) + search.summary.family + "; " + std::to_string(verified) +
+                              " candidates verified exactly";
   if (verdict.percent) {
     claims.coverage_at = scenario.v_uav;
     claims.coverage_percent = verdict.percent;
@@ -497,7 +528,9 @@ Plan MaxCoveragePlanner::plan(const Scenario& scenario) const {
   claims.best = (wins ? origin : std::string()) + "coverage " + percent_text(verdict) + " (certified)" +
                 (wins ? "; clm-certified " + percent_text(base_verdict) : std::string());
   if (!wins) {
-    if (!searched) {
+    if (base_complete) {
+      claims.fallback = "clm-certified's plan: complete at v_uav, so nothing covers more";
+    } else if (!searched) {
       claims.fallback = "clm-certified's plan: the search needs horizon \"full\"";
     } else if (best) {
       claims.fallback = "clm-certified's plan: the best searched plan was certified at " + percent_text(best_verdict);

@@ -22,6 +22,7 @@ set(clm_slow_tests
     "CertifiedPlannersTest.LeastSpeedVerifiesTheLaneBlockBeamWithTransferChordsApart" 30
     "CertifiedPlannersTest.MaxCoverageSpacesTraversalsBeyondTheOuterChordWhereAnOuterTransferJoinsThem" 15
     "CertifiedPlannersTest.MaxCoverageNearCompleteIsCompleteWhereLeastSpeedIs" 29
+    "CertifiedPlannersTest.MaxCoverageFastEnoughTakesLeastSpeedsCompletePlanFirst" 20
     "TeamSearchPlannersTest.MaxCoverageTeamIsCertifiedAtItsClaimAndCoversNoLessThanBalancedLanes" 29
     "DataScenarios/GoldenReport.FiguresAgreeWithAnIndependentModel/random  # GetParam() = \"random\"" 29
     "CertifiedPlanners.LeastSpeedPlanIsCertifiedCompleteAtItsClaim" 28

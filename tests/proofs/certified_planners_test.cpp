@@ -327,6 +327,28 @@ TEST(CertifiedPlannersTest, MaxCoverageNearCompleteIsCompleteWhereLeastSpeedIs) 
   EXPECT_TRUE(certified_complete_at(sc, plan, sc.v_uav)) << plan.claims.best;
 }
 
+// From 23/20 (w/f) v_gv on (23 m/s here), least-speed's plan comes first:
+// complete at v_uav, it is returned and the coverage search is not run
+// (the plan is certified complete here again, not taken from the claims).
+TEST(CertifiedPlannersTest, MaxCoverageFastEnoughTakesLeastSpeedsCompletePlanFirst) {
+  const Scenario sc = curve_scenario(25);
+  const Plan plan = MaxCoveragePlanner().plan(sc);
+  EXPECT_TRUE(certified_complete_at(sc, plan, sc.v_uav)) << plan.claims.best;
+  EXPECT_NE(plan.claims.searched.find("least-speed's plan first"), std::string::npos) << plan.claims.searched;
+  EXPECT_NE(plan.claims.searched.find("no coverage search"), std::string::npos) << plan.claims.searched;
+  EXPECT_EQ(plan.claims.best.rfind("least-speed's plan; coverage [100", 0), 0u) << plan.claims.best;
+}
+
+// Where clm-certified's plan is complete at v_uav nothing covers more: it
+// is returned, certified here again, and no search runs.
+TEST(CertifiedPlannersTest, MaxCoverageReturnsClmCertifiedWhereThatIsComplete) {
+  const Scenario sc = curve_scenario(45);
+  const Plan plan = MaxCoveragePlanner().plan(sc);
+  EXPECT_TRUE(plan == ClmCertifiedPlanner().plan(sc));
+  EXPECT_TRUE(certified_complete_at(sc, plan, sc.v_uav)) << plan.claims.best;
+  EXPECT_EQ(plan.claims.searched.rfind("nothing: clm-certified's plan is complete", 0), 0u) << plan.claims.searched;
+}
+
 // With a finite horizon the search does not apply: the planner returns
 // clm-certified's plan, certified, and says so.
 TEST(CertifiedPlannersTest, NothingSearchedMeansClmCertifiedSaidSo) {
