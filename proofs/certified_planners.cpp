@@ -154,7 +154,7 @@ CoverageVerdict certify_coverage(const Scenario& scenario, const Corridor& corri
 const Rational kLeastSpeedFromPercent = 95;
 /// From v_uav at this times (w/f) v_gv on, max-coverage plans least-speed's
 /// plan first, and when that is complete at v_uav returns it without its
-/// own search. least-speed's plans of data/ are complete from 0.99-1.28
+/// own search. least-speed's plans of data/ are complete from 0.99-1.27
 /// times (w/f) v_gv, while the coverage search there can stop short:
 /// worst_alternating_chord at 25 m/s (1.17 times) certified 92.8 %, below
 /// kLeastSpeedFromPercent, though least-speed's plan is complete from 23.41
@@ -473,7 +473,8 @@ Plan MaxCoveragePlanner::plan(const Scenario& scenario) const {
     if (c.origin == "clm-certified") continue;
     if (c.estimated_coverage <= base_lo) continue;
     if (best_verdict.percent && c.estimated_coverage <= best_verdict.percent->first.convert_to<double>()) continue;
-    if (verified == options_.max_candidates) break;
+    // least-speed's plan, verified first, takes none of the search's slots.
+    if (verified - (least_speed_tried ? 1 : 0) >= options_.max_candidates) break;
     ++verified;
     Plan plan = c.plan;
     // No gap repair: a coverage plan leaves out on purpose what it cannot map in time.
@@ -514,7 +515,7 @@ Plan MaxCoveragePlanner::plan(const Scenario& scenario) const {
   claims.searched = base_complete ? "nothing: clm-certified's plan is complete at v_uav"
                     : !searched   ? "nothing (the search plans for horizon \"full\" only)"
                     : skip_search
-                        ? first_text + "; " + std::to_string(verified) + " candidates verified exactly"
+                        ? first_text + "; least-speed's plan verified exactly"
                         : (fast ? first_text + "; " : std::string()) + search.summary.family + "; " + std::to_string(verified) +
                               " candidates verified exactly";
   if (verdict.percent) {
