@@ -66,8 +66,9 @@ class LeastSpeedPlanner : public CertifiedSearchPlanner {
 };
 
 /// "max-coverage": the largest certified coverage percent (lower end of the
-/// enclosure) at the scenario's v_uav among the search's candidates and
-/// clm-certified's plan.
+/// enclosure) at the scenario's v_uav among the search's candidates,
+/// least-speed's plan (near complete, or from 23/20 (w/f) v_gv on, first)
+/// and clm-certified's plan (when that is complete, nothing is searched).
 class MaxCoveragePlanner : public CertifiedSearchPlanner {
  public:
   explicit MaxCoveragePlanner(CertifiedPlanningOptions options = {}) : CertifiedSearchPlanner(options) {}
