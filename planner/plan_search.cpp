@@ -228,22 +228,21 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
       const approx::CoverModel& scoring = fine.samples().size() <= kFinePolishMaxSamples ? fine : coarse;
       // Copied: inserting into `found` invalidates `best`.
       const approx::Route start = best->route;
-      // On the coarse grid no plain descent after flattening: it cost random
-      // 92 -> 124 s of planning for the same plan.
-      approx::PolishOptions polish;
-      if (&scoring == &coarse) polish.passes_after_flattening = 0;
-      if (auto polished = approx::polish_route(scoring, checker.get(), scenario, start, extended, polish)) {
-        found.insert(found.begin(), approx::evaluate_route(coarse, *polished, v));
-      }
       // The descent is greedy, and with blocks it can end worse than with
       // single columns only (worst_single_arc_chord certified 26.08 against
       // 25.86 m/s): on the fine grid both routes are kept, at 4-12 s more
-      // (r400 55 -> 67 s); on the coarse grid (random, spiral) a second
-      // polish would cost 40-60 s.
-      if (&scoring == &fine) {
-        approx::PolishOptions single;
-        single.block_columns = 1;
-        if (auto polished = approx::polish_route(scoring, checker.get(), scenario, start, extended, single)) {
+      // (r400 55 -> 67 s). On the coarse grid (random, spiral) only the
+      // blocks', and without the plain descent after flattening: a second
+      // polish would cost 40-60 s, that descent random 92 -> 124 s for the
+      // same plan.
+      std::vector<approx::PolishOptions> polishes(1);
+      if (&scoring == &coarse) {
+        polishes.front().passes_after_flattening = 0;
+      } else {
+        polishes.emplace_back().block_columns = 1;
+      }
+      for (const auto& polish : polishes) {
+        if (auto polished = approx::polish_route(scoring, checker.get(), scenario, start, extended, polish)) {
           found.insert(found.begin(), approx::evaluate_route(coarse, *polished, v));
         }
       }
