@@ -512,12 +512,16 @@ Plan MaxCoveragePlanner::plan(const Scenario& scenario) const {
                                              to_exact_string(kLeastSpeedFirstFromAreaRate) + " (w/f) v_gv)" +
                                              (skip_search ? ", complete, so no coverage search" : std::string())
                                        : std::string();
-  claims.searched = base_complete ? "nothing: clm-certified's plan is complete at v_uav"
-                    : !searched   ? "nothing (the search plans for horizon \"full\" only)"
-                    : skip_search
-                        ? first_text + "; least-speed's plan verified exactly"
-                        : (fast ? first_text + "; " : std::string()) + search.summary.family + "; " + std::to_string(verified) +
-                              " candidates verified exactly";
+  if (base_complete) {
+    claims.searched = "nothing: clm-certified's plan is complete at v_uav";
+  } else if (skip_search) {
+    claims.searched = first_text + "; least-speed's plan verified exactly";
+  } else if (!searched) {
+    claims.searched = "nothing (the search plans for horizon \"full\" only)";
+  } else {
+    claims.searched = (fast ? first_text + "; " : std::string()) + search.summary.family + "; " + std::to_string(verified) +
+                      " candidates verified exactly";
+  }
   if (verdict.percent) {
     claims.coverage_at = scenario.v_uav;
     claims.coverage_percent = verdict.percent;
