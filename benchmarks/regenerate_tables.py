@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""Regenerate the figures of the least-speed planner tables (README.md
-"Results" and "Teams", docs/planners.md "Teams") in one command.
+"""Regenerate the figures of the planner tables (README.md "Results",
+"Teams" and max-coverage's coverage, docs/planners.md's tables of them) in
+one command.
 
 For each scenario data/S.json (or those named by --only) and each team size
 K in --uavs, it runs, one command at a time (the times are wall clock and
@@ -23,6 +24,18 @@ must be taken on an idle machine):
      the K = 1 column and the ratios K / K = 1 then use it;
   4. with --min-uavs V1,V2,...: ./build/clm min-uavs data/S.json --v-uav V
          --max 6 --json, per scenario and speed.
+
+With --max-coverage V1,V2,... it also fills the coverage table of README
+and docs/planners.md, per scenario and speed V:
+
+  5. ./build/clm plan data/S.json --planner max-coverage --v-uav V --jobs J
+         -o OUT/S.mc.V.plan.json                                   (timed)
+     and reads the plan file's `coverage.percent`, the enclosure it certified;
+  6. ./build/clm verify data/S.json --plan OUT/S.mc.V.plan.json --v-uav V
+         --tol 0.01 --json, the same figure recomputed from the plan alone
+         (the table shows step 5's, and a note where the two are disjoint);
+  7. ./build/clm verify data/S.json --planner clm-certified --v-uav V
+         --tol 0.01 --json, clm-certified's coverage beside it.
 
 It prints a markdown table on stdout (complete_at rounded up to 3 decimals,
 ceil(x * 1000) / 1000 as the README does; plan wall time; least separation
@@ -283,6 +296,106 @@ def min_uavs(args, scenario, v):
     return res
 
 
+def coverage_of(report):
+    """(status, {"lo", "hi"}) of a `clm verify --json` report's temporal part."""
+    temporal = (report or {}).get("temporal") or {}
+    return str(temporal.get("status")), bracket(temporal.get("coverage_percent"))
+
+
+def verify_coverage(args, tag, scenario, v, *source):
+    rec, rep = run_report(args, tag, scenario, "verify", *source, "--v-uav", v, "--tol", "0.01")
+    if rep is not None:
+        rec["temporal_status"], rec["coverage_percent"] = coverage_of(rep)
+    return rec
+
+
+def max_coverage(args, scenario, v, out_dir):
+    """max-coverage's plan at v, its certified coverage, the same recomputed
+    by `clm verify`, and clm-certified's coverage at v."""
+    scen_path = os.path.join("data", scenario + ".json")
+    plan_path = os.path.join(out_dir, "%s.mc.%s.plan.json" % (scenario, v))
+    res = {"scenario": scenario, "v_uav": v, "plan_file": plan_path}
+    cmd = [args.clm, "plan", scen_path, "--planner", "max-coverage", "--v-uav", v, "--jobs", str(args.jobs), "-o", plan_path]
+    log("[%s] %s" % (scenario, shlex.join(cmd)))
+    rec, _, _ = run(cmd, args.timeout)
+    res["plan"] = rec
+    log("[%s]   max-coverage at %s: exit %s, %.1f s wall" % (scenario, v, rec["exit"], rec["wall_s"]))
+    if rec["exit"] == 0:
+        try:
+            with open(plan_path, encoding="utf-8") as fh:
+                plan = load_json_exact(fh.read())
+            res["coverage"] = bracket((plan.get("coverage") or {}).get("percent"))
+            search = plan.get("search") if isinstance(plan.get("search"), dict) else {}
+            res["search"] = {key: str(val) for key, val in search.items()}
+        except (OSError, ValueError) as e:
+            rec["error"] = "cannot read the plan file: %s" % e
+        res["verify"] = verify_coverage(args, scenario, scenario, v, "--plan", plan_path)
+    res["clm_certified"] = verify_coverage(args, scenario, scenario, v, "--planner", "clm-certified")
+    return res
+
+
+def percent_text(enclosure):
+    """An enclosure of a percentage rounded outward to 2 decimals, "100"
+    when it is exactly 100."""
+    lo, hi = to_fraction(enclosure["lo"]), to_fraction(enclosure["hi"])
+    if lo == 100:
+        return "100"
+    low = "%d.%02d" % divmod(math.floor(lo * 100), 100)
+    n = math.ceil(hi * 100)
+    return "%s-%d.%02d" % (low, n // 100, n % 100)
+
+
+def disjoint(a, b):
+    return to_fraction(a["hi"]) < to_fraction(b["lo"]) or to_fraction(b["hi"]) < to_fraction(a["lo"])
+
+
+def coverage_markdown(result):
+    speeds = result["max_coverage_speeds"]
+    head = ["scenario"]
+    for v in speeds:
+        head += ["clm-certified %s" % v, "max-coverage %s" % v]
+    head.append("max-coverage planning time at %s" % " / ".join(speeds))
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    notes = []
+    for s in result["scenarios"]:
+        row, times = [s], []
+        for v in speeds:
+            m = next((m for m in result["max_coverage"] if m["scenario"] == s and m["v_uav"] == v), None)
+            if m is None:
+                row += ["-", "-"]
+                times.append("-")
+                continue
+            base = m["clm_certified"]
+            if base.get("coverage_percent"):
+                row.append(percent_text(base["coverage_percent"]))
+            else:
+                notes.append("%s clm-certified at %s: %s" % (s, v, base.get("error") or "no coverage enclosure"))
+                row.append("error [%d]" % len(notes))
+            rec = m["plan"]
+            if rec["exit"] != 0 or "error" in rec or not m.get("coverage"):
+                notes.append("%s max-coverage at %s: %s" % (s, v, rec.get("error") or "no coverage in the plan file"))
+                row.append("error [%d]" % len(notes))
+            else:
+                text = "**%s**" % percent_text(m["coverage"])
+                check = (m.get("verify") or {}).get("coverage_percent")
+                if not check or disjoint(check, m["coverage"]):
+                    notes.append("%s max-coverage at %s: `clm verify` gives %s" % (
+                        s, v, percent_text(check) if check else (m.get("verify") or {}).get("error")))
+                    text += " [%d]" % len(notes)
+                row.append(text)
+            wall = rec["wall_s"]
+            times.append("%.1f" % wall if wall < 1 else "%.0f" % wall)
+        row.append(" / ".join(times) + " s")
+        lines.append("| " + " | ".join(row) + " |")
+    out = "\n".join(lines) + "\n"
+    out += ("\nCoverage percent, enclosures rounded outward to 2 decimals: max-coverage's from its plan file's"
+            " `coverage.percent` (`clm plan --planner max-coverage --v-uav V`), clm-certified's from `clm verify"
+            " --planner clm-certified --v-uav V --tol 0.01`; planning time is the wall clock of `clm plan`.\n")
+    if notes:
+        out += "\n" + "\n".join("[%d] %s" % (i + 1, n) for i, n in enumerate(notes)) + "\n"
+    return out
+
+
 def cell_text(cell, notes):
     if cell is None:
         return "-"
@@ -386,8 +499,10 @@ def main():
         description="Regenerate the least-speed planner tables (README.md, docs/planners.md): "
                     "plan, verify and optionally min-uavs on each scenario, one run at a time.")
     ap.add_argument("--only", metavar="S1,S2,...", help="scenarios (names of data/*.json without .json); default all")
-    ap.add_argument("--uavs", metavar="K1,K2,...", default="1,2,3,4", help="team sizes (default 1,2,3,4)")
+    ap.add_argument("--uavs", metavar="K1,K2,...", default="1,2,3,4", help="team sizes (default 1,2,3,4; \"\" for none, with --max-coverage)")
     ap.add_argument("--min-uavs", metavar="V1,V2,...", help="also run `clm min-uavs --v-uav V --max 6` per scenario at each V (the tables use 12,8)")
+    ap.add_argument("--max-coverage", metavar="V1,V2,...",
+                    help="also plan max-coverage at each V and verify it and clm-certified there (the coverage table uses 15,20,25)")
     ap.add_argument("--min-speed", action="store_true",
                     help="for K = 1 also run `clm min-speed --plan P --tol 0.05`, the figure README's tables use for one UAV")
     ap.add_argument("--baselines", action="store_true",
@@ -404,8 +519,10 @@ def main():
         ks = [int(x) for x in args.uavs.split(",") if x.strip()]
     except ValueError:
         ap.error("--uavs: a comma-separated list of integers")
-    if not ks or any(k < 1 for k in ks):
+    if any(k < 1 for k in ks):
         ap.error("--uavs: team sizes must be >= 1")
+    if not ks and not args.max_coverage:
+        ap.error("--uavs: no team size (an empty list needs --max-coverage)")
     all_scenarios = sorted(f[:-5] for f in os.listdir(os.path.join(REPO, "data")) if f.endswith(".json"))
     if args.only:
         scenarios = [s.strip() for s in args.only.split(",") if s.strip()]
@@ -421,6 +538,13 @@ def main():
                 raise ValueError
         except (ValueError, ZeroDivisionError):
             ap.error("--min-uavs: %r is not a positive number" % v)
+    coverage_speeds = [v.strip() for v in args.max_coverage.split(",") if v.strip()] if args.max_coverage else []
+    for v in coverage_speeds:
+        try:
+            if to_fraction(v) <= 0:
+                raise ValueError
+        except (ValueError, ZeroDivisionError):
+            ap.error("--max-coverage: %r is not a positive number" % v)
     clm_path = os.path.join(REPO, args.clm)
     if not os.access(clm_path, os.X_OK):
         ap.error("%s is not an executable (build first)" % clm_path)
@@ -444,7 +568,8 @@ def main():
         "commit": commit, "tracked_changes": dirty, "clm": args.clm, "jobs": args.jobs,
         "cpus": os.cpu_count(), "scenarios": scenarios, "uavs": ks, "min_uavs_speeds": speeds,
         "min_speed_tol": args.min_speed_tol if args.min_speed else None,
-        "runs": [], "min_uavs": [], "baselines": [],
+        "max_coverage_speeds": coverage_speeds,
+        "runs": [], "min_uavs": [], "baselines": [], "max_coverage": [],
         "baseline_tol": args.min_speed_tol if args.baselines else None,
     }
     json_path = os.path.join(out_dir, "tables.json")
@@ -467,10 +592,16 @@ def main():
         for v in speeds:
             result["min_uavs"].append(min_uavs(args, s, v))
             save()
+        for v in coverage_speeds:
+            result["max_coverage"].append(max_coverage(args, s, v, out_dir))
+            save()
     result["total_wall_s"] = round(time.monotonic() - t0, 1)
     save()
     log("tables.json: %s (%.0f s in all)" % (json_path, result["total_wall_s"]))
-    sys.stdout.write(markdown(result))
+    if ks:
+        sys.stdout.write(markdown(result))
+    if coverage_speeds:
+        sys.stdout.write(("\n" if ks else "") + coverage_markdown(result))
     return 0
 
 
