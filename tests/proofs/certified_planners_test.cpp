@@ -339,6 +339,28 @@ TEST(CertifiedPlannersTest, MaxCoverageFastEnoughTakesLeastSpeedsCompletePlanFir
   EXPECT_EQ(plan.claims.best.rfind("least-speed's plan; coverage [100", 0), 0u) << plan.claims.best;
 }
 
+// Fast enough for least-speed's plan first (23 m/s = 23/20 (w/f) v_gv) but
+// below its least speed (25.41 m/s on this 143 deg turn of radius w/2, the
+// path of data/worst_single_arc.json): the coverage search still runs, and
+// its plan wins (measured 2026-12-25: 96.215-96.251 % against 95.997 % for
+// least-speed's plan). Both are certified here again.
+TEST(CertifiedPlannersTest, MaxCoverageFastButIncompleteStillSearchesAndKeepsTheBetterPlan) {
+  Path path({0, 0}, {1, 0},
+            {ArcPiece{200, Turn::left, 1, std::nullopt}, ArcPiece{200, Turn::left, Rational(1, 2), std::nullopt}});
+  const Scenario sc{"single arc", std::move(path), 400, 100, 5, 23};
+  const Plan least = LeastSpeedPlanner().plan(sc);
+  ASSERT_TRUE(least.claims.complete_at.has_value()) << least.claims.fallback;
+  ASSERT_GT(*least.claims.complete_at, sc.v_uav) << "least-speed's plan is complete at v_uav: not the case under test";
+  const Plan plan = MaxCoveragePlanner().plan(sc);
+  EXPECT_NE(plan.claims.searched.find("least-speed's plan first"), std::string::npos) << plan.claims.searched;
+  EXPECT_EQ(plan.claims.searched.find("no coverage search"), std::string::npos) << plan.claims.searched;
+  EXPECT_NE(plan.claims.searched.find("candidates verified exactly"), std::string::npos) << plan.claims.searched;
+  // Not least-speed's plan (its claim would begin "least-speed's plan; ").
+  EXPECT_EQ(plan.claims.best.rfind("coverage [", 0), 0u) << plan.claims.best;
+  const Interval ours = certified_coverage(sc, plan), theirs = certified_coverage(sc, least);
+  EXPECT_GT(ours.lo_rational(), theirs.hi_rational()) << "max-coverage " << ours.text() << ", least-speed's plan " << theirs.text();
+}
+
 // Where clm-certified's plan is complete at v_uav nothing covers more: it
 // is returned, certified here again, and no search runs.
 TEST(CertifiedPlannersTest, MaxCoverageReturnsClmCertifiedWhereThatIsComplete) {
