@@ -32,10 +32,10 @@ and docs/planners.md, per scenario and speed V:
          -o OUT/S.mc.V.plan.json                                   (timed)
      and reads the plan file's `coverage.percent`, the enclosure it certified;
   6. ./build/clm verify data/S.json --plan OUT/S.mc.V.plan.json --v-uav V
-         --tol 0.01 --json, the same figure recomputed from the plan alone
+         --json, the same figure recomputed from the plan alone
          (the table shows step 5's, and a note where the two are disjoint);
   7. ./build/clm verify data/S.json --planner clm-certified --v-uav V
-         --tol 0.01 --json, clm-certified's coverage beside it.
+         --json, clm-certified's coverage beside it.
 
 It prints a markdown table on stdout (complete_at rounded up to 3 decimals,
 ceil(x * 1000) / 1000 as the README does; plan wall time; least separation
@@ -303,7 +303,7 @@ def coverage_of(report):
 
 
 def verify_coverage(args, tag, scenario, v, *source):
-    rec, rep = run_report(args, tag, scenario, "verify", *source, "--v-uav", v, "--tol", "0.01")
+    rec, rep = run_report(args, tag, scenario, "verify", *source, "--v-uav", v)
     if rep is not None:
         rec["temporal_status"], rec["coverage_percent"] = coverage_of(rep)
     return rec
@@ -390,7 +390,7 @@ def coverage_markdown(result):
     out = "\n".join(lines) + "\n"
     out += ("\nCoverage percent, enclosures rounded outward to 2 decimals: max-coverage's from its plan file's"
             " `coverage.percent` (`clm plan --planner max-coverage --v-uav V`), clm-certified's from `clm verify"
-            " --planner clm-certified --v-uav V --tol 0.01`; planning time is the wall clock of `clm plan`.\n")
+            " --planner clm-certified --v-uav V` (its default --tol 0.001); planning time is the wall clock of `clm plan`.\n")
     if notes:
         out += "\n" + "\n".join("[%d] %s" % (i + 1, n) for i, n in enumerate(notes)) + "\n"
     return out
