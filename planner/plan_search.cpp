@@ -271,8 +271,9 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
   // Wider spacing where an outer transfer joins two traversals, in the
   // searches without lane blocks (route_search.h, transfer_chords). The
   // coverage search proposes no lane blocks (its lane_block_max_radius is 0,
-  // so `tight` is false), so max-coverage's one beam has them on every path
-  // (r600 at 20 m/s: 88.12 -> 89.13 %); its coverage table was measured so.
+  // so `tight` is false), so max-coverage's one beam spaces traversals so on
+  // every path (r600 at 20 m/s: 88.12 -> 89.13 %); its coverage table was
+  // measured with it.
   approx::RouteSearchOptions first = options;
   first.transfer_chords = !tight;
   std::vector<std::size_t> lane_block_tasks = {add_task(first)};
