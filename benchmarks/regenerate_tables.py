@@ -296,16 +296,14 @@ def min_uavs(args, scenario, v):
     return res
 
 
-def coverage_of(report):
-    """(status, {"lo", "hi"}) of a `clm verify --json` report's temporal part."""
-    temporal = (report or {}).get("temporal") or {}
-    return str(temporal.get("status")), bracket(temporal.get("coverage_percent"))
-
-
-def verify_coverage(args, tag, scenario, v, *source):
-    rec, rep = run_report(args, tag, scenario, "verify", *source, "--v-uav", v)
+def verify_coverage(args, scenario, v, *source):
+    """`clm verify data/S.json SOURCE... --v-uav V --json`: its run record with
+    the temporal status and coverage enclosure."""
+    rec, rep = run_report(args, scenario, scenario, "verify", *source, "--v-uav", v)
     if rep is not None:
-        rec["temporal_status"], rec["coverage_percent"] = coverage_of(rep)
+        temporal = rep.get("temporal") or {}
+        rec["temporal_status"] = str(temporal.get("status"))
+        rec["coverage_percent"] = bracket(temporal.get("coverage_percent"))
     return rec
 
 
@@ -329,8 +327,8 @@ def max_coverage(args, scenario, v, out_dir):
             res["search"] = {key: str(val) for key, val in search.items()}
         except (OSError, ValueError) as e:
             rec["error"] = "cannot read the plan file: %s" % e
-        res["verify"] = verify_coverage(args, scenario, scenario, v, "--plan", plan_path)
-    res["clm_certified"] = verify_coverage(args, scenario, scenario, v, "--planner", "clm-certified")
+        res["verify"] = verify_coverage(args, scenario, v, "--plan", plan_path)
+    res["clm_certified"] = verify_coverage(args, scenario, v, "--planner", "clm-certified")
     return res
 
 
