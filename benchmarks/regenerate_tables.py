@@ -529,20 +529,18 @@ def main():
             ap.error("--only: unknown scenario(s) %s (have: %s)" % (", ".join(missing), ", ".join(all_scenarios)))
     else:
         scenarios = all_scenarios
-    speeds = [v.strip() for v in args.min_uavs.split(",") if v.strip()] if args.min_uavs else []
-    for v in speeds:
-        try:
-            if to_fraction(v) <= 0:
-                raise ValueError
-        except (ValueError, ZeroDivisionError):
-            ap.error("--min-uavs: %r is not a positive number" % v)
-    coverage_speeds = [v.strip() for v in args.max_coverage.split(",") if v.strip()] if args.max_coverage else []
-    for v in coverage_speeds:
-        try:
-            if to_fraction(v) <= 0:
-                raise ValueError
-        except (ValueError, ZeroDivisionError):
-            ap.error("--max-coverage: %r is not a positive number" % v)
+    def speed_list(flag, text):
+        out = [v.strip() for v in text.split(",") if v.strip()] if text else []
+        for v in out:
+            try:
+                if to_fraction(v) <= 0:
+                    raise ValueError
+            except (ValueError, ZeroDivisionError):
+                ap.error("%s: %r is not a positive number" % (flag, v))
+        return out
+
+    speeds = speed_list("--min-uavs", args.min_uavs)
+    coverage_speeds = speed_list("--max-coverage", args.max_coverage)
     clm_path = os.path.join(REPO, args.clm)
     if not os.access(clm_path, os.X_OK):
         ap.error("%s is not an executable (build first)" % clm_path)
