@@ -239,7 +239,10 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
       if (&scoring == &coarse) {
         polishes.front().passes_after_flattening = 0;
       } else {
+        // Without row moves: with them too r400 took 113 s instead of 100
+        // for the same plan (worst_single_arc_chord 25.662 against 25.856).
         polishes.emplace_back().block_columns = 1;
+        polishes.back().move_rows = false;
       }
       for (const auto& polish : polishes) {
         if (auto polished = approx::polish_route(scoring, checker.get(), scenario, start, extended, polish)) {

@@ -138,10 +138,7 @@ std::vector<std::pair<std::size_t, float>> CoverModel::newly_covered(const Cover
   return out;
 }
 
-bool CoverModel::covers_stations(const std::vector<FloatLeg>& legs, std::size_t first, std::size_t last) const {
-  last = std::min(last, samples_.size() / per_station_);
-  if (first >= last) return true;
-  const std::size_t begin = first * per_station_, end = last * per_station_;
+std::size_t CoverModel::mark_covered(const std::vector<FloatLeg>& legs, std::size_t begin, std::size_t end, double side) const {
   std::array<double, 4> window{samples_[begin].point.x, samples_[begin].point.y, samples_[begin].point.x, samples_[begin].point.y};
   for (std::size_t k = begin; k < end; ++k) {
     const XY& p = samples_[k].point;
@@ -150,7 +147,7 @@ bool CoverModel::covers_stations(const std::vector<FloatLeg>& legs, std::size_t 
   std::size_t covered = 0;
   for (const auto& leg : legs) {
     if (leg.length <= 0) continue;
-    const auto swath = swath_bounds(leg, f_, 0);
+    const auto swath = swath_bounds(leg, side, 0);
     const std::array<double, 4> box{std::max(swath[0], window[0]), std::max(swath[1], window[1]), std::min(swath[2], window[2]),
                                     std::min(swath[3], window[3])};
     if (box[0] > box[2] || box[1] > box[3]) continue;
@@ -159,13 +156,34 @@ bool CoverModel::covers_stations(const std::vector<FloatLeg>& legs, std::size_t 
         if (k < begin || k >= end || scratch_[k]) continue;
         const XY& p = samples_[k].point;
         if (p.x < box[0] || p.x > box[2] || p.y < box[1] || p.y > box[3]) continue;
-        if (first_cover_distance(leg, f_, p)) scratch_[k] = 1, ++covered;
+        if (first_cover_distance(leg, side, p)) scratch_[k] = 1, ++covered;
       }
     }
   }
-  const bool all = covered == end - begin;
+  return covered;
+}
+
+bool CoverModel::covers_stations(const std::vector<FloatLeg>& legs, std::size_t first, std::size_t last) const {
+  last = std::min(last, samples_.size() / per_station_);
+  if (first >= last) return true;
+  const std::size_t begin = first * per_station_, end = last * per_station_;
+  const bool all = mark_covered(legs, begin, end, f_) == end - begin;
   std::fill(scratch_.begin() + static_cast<std::ptrdiff_t>(begin), scratch_.begin() + static_cast<std::ptrdiff_t>(end), 0);
   return all;
+}
+
+std::vector<std::size_t> CoverModel::thinly_covered(const std::vector<FloatLeg>& legs, std::size_t first, std::size_t last,
+                                                    double margin) const {
+  last = std::min(last, samples_.size() / per_station_);
+  std::vector<std::size_t> out;
+  if (first >= last) return out;
+  const std::size_t begin = first * per_station_, end = last * per_station_;
+  mark_covered(legs, begin, end, f_ - 2 * margin);
+  for (std::size_t k = begin; k < end; ++k) {
+    if (!scratch_[k]) out.push_back(k);
+    scratch_[k] = 0;
+  }
+  return out;
 }
 
 void CoverModel::append(CoverState& state, const std::vector<FloatLeg>& legs) const {

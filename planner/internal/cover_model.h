@@ -68,6 +68,12 @@ class CoverModel {
   /// Whether `legs` cover every sample of the stations [first, last) (a gap
   /// check over a stretch of the path: only those samples are tested).
   bool covers_stations(const std::vector<FloatLeg>& legs, std::size_t first, std::size_t last) const;
+  /// The samples of the stations [first, last) that no footprint of `legs`
+  /// covers once shrunk to side f - 2 margin, in increasing index order: the
+  /// places where coverage holds by less than `margin`, which a grid check
+  /// cannot tell from slivers narrower than its spacing.
+  std::vector<std::size_t> thinly_covered(const std::vector<FloatLeg>& legs, std::size_t first, std::size_t last,
+                                          double margin) const;
   /// Sample indices in increasing order of expiry.
   const std::vector<std::size_t>& by_expiry() const { return by_expiry_; }
   /// The state of a whole exact plan (hovers ignored: full horizon).
@@ -86,6 +92,9 @@ class CoverModel {
 
  private:
   std::vector<std::size_t> cells_near(const std::array<double, 4>& box) const;
+  /// Marks in scratch_ the samples [begin, end) that footprints of side
+  /// `side` along `legs` cover; their number (the caller clears the marks).
+  std::size_t mark_covered(const std::vector<FloatLeg>& legs, std::size_t begin, std::size_t end, double side) const;
 
   FloatPath path_;
   double w_, f_, v_gv_, t0_;

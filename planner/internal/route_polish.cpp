@@ -112,6 +112,23 @@ class IncrementalScore {
   double last_late_ = 0;  // largest D among the samples of the excess
 };
 
+/// The rows of a route: runs of consecutive stops at one offset strictly
+/// inside the extreme offsets +-(w - f)/2 (a lane, the transfer between two
+/// partial traversals, a turnaround's end), as [first, last] stop indices.
+/// Shifting a row's offset changes how far the across moves beside it
+/// reach; the extreme rows stay (the edge extensions are built on them).
+std::vector<std::pair<std::size_t, std::size_t>> rows_of(const Route& route, const Rational& extreme) {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  const auto& stops = route.stops;
+  for (std::size_t i = 0; i < stops.size();) {
+    std::size_t j = i;
+    while (j + 1 < stops.size() && stops[j + 1].offset == stops[i].offset) ++j;
+    if (stops[i].offset != extreme && stops[i].offset != -extreme) out.emplace_back(i, j);
+    i = j + 1;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::optional<Route> polish_route(const CoverModel& model, const CoverModel* checker, const Scenario& scenario,
@@ -129,6 +146,21 @@ std::optional<Route> polish_route(const CoverModel& model, const CoverModel* che
     const double hs = checker->station_spacing();
     return checker->covers_stations(float_legs(checker->path(), finish(r)), static_cast<std::size_t>(std::max(0.0, a) / hs),
                                     static_cast<std::size_t>(std::max(0.0, b) / hs) + 1);
+  };
+  // A row's shift moves the edge of the band its move along maps; where that
+  // edge met other footprints, a sliver narrower than the gap check's grid
+  // can open (on a half turn of radius w/2 a transfer shifted from -50 to
+  // -52 m left 0.009 m^2 between it and two traversals' corners, 4 cm
+  // wide). So a row move must also thin the coverage nowhere: no sample
+  // that footprints shrunk by the grid's spacing on each side covered
+  // before may be left uncovered by them after.
+  const auto thins = [&](const Route& before, const Route& after, double a, double b) {
+    if (checker == nullptr) return false;
+    const double hs = checker->station_spacing();
+    const auto first = static_cast<std::size_t>(std::max(0.0, a) / hs), last = static_cast<std::size_t>(std::max(0.0, b) / hs) + 1;
+    const auto was = checker->thinly_covered(float_legs(checker->path(), finish(before)), first, last, hs);
+    const auto now = checker->thinly_covered(float_legs(checker->path(), finish(after)), first, last, hs);
+    return !std::includes(was.begin(), was.end(), now.begin(), now.end());
   };
   Route polished = route;
   IncrementalScore::Figures best = original;
@@ -166,6 +198,33 @@ std::optional<Route> polish_route(const CoverModel& model, const CoverModel* che
     }
     return std::nullopt;
   };
+  // A row shifted across the path by the first step (either way) that
+  // `better` accepts and the gap check passes, staying strictly inside the
+  // extreme offsets and off its neighbours' offsets (no move of length 0).
+  const Rational extreme = (scenario.w - scenario.f) / 2;
+  const auto move_row = [&](std::size_t first, std::size_t last, const auto& better, bool flatten) {
+    const auto& stops = polished.stops;
+    const Rational& offset = stops[first].offset;
+    for (std::size_t k = 0; k < 2 * options.steps.size(); ++k) {
+      const Rational step = scenario.f / Rational(static_cast<long>(std::lround(1 / options.steps[k / 2])));
+      const Rational shifted = k % 2 == 0 ? Rational(offset + step) : Rational(offset - step);
+      if (shifted >= extreme || shifted <= -extreme) continue;
+      if ((first > 0 && stops[first - 1].offset == shifted) || (last + 1 < stops.size() && stops[last + 1].offset == shifted)) {
+        continue;
+      }
+      Route trial = polished;
+      double a = stops[first].s, b = stops[first].s;
+      for (std::size_t i = first; i <= last; ++i) {
+        trial.stops[i].offset = shifted;
+        a = std::min(a, stops[i].s), b = std::max(b, stops[i].s);
+      }
+      if (!better(score.price(trial, flatten)) || !gap_free(trial, a - f, b + f) || thins(polished, trial, a - f, b + f)) continue;
+      polished = std::move(trial);
+      best = score.reset(polished);
+      return true;
+    }
+    return false;
+  };
   // Coordinate descent: each column in turn, then (but when flattening)
   // each block of two, ..., takes the first step (either way) that `better`
   // accepts, for up to `passes` passes.
@@ -184,6 +243,11 @@ std::optional<Route> polish_route(const CoverModel& model, const CoverModel* che
           if (!placed) continue;
           std::copy(placed->begin(), placed->end(), columns.begin() + static_cast<std::ptrdiff_t>(c));
           improved = changed = true;
+        }
+      }
+      if (options.move_rows) {
+        for (const auto& [first, last] : rows_of(polished, extreme)) {
+          if (move_row(first, last, better, flatten)) improved = changed = true;
         }
       }
       if (!improved) break;

@@ -50,6 +50,10 @@ struct PolishOptions {
   /// sample (worst_single_arc certified 25.475 -> 25.406 m/s, r400 23.663
   /// -> 23.619; blocks of three as well gained r400 0.006 more). 0: none.
   int passes_after_flattening = 3;
+  /// Each pass also shifts each row (a run of stops at one inner offset:
+  /// a lane, the transfer between partial traversals) across the path by
+  /// the same steps.
+  bool move_rows = true;
 };
 
 /// A column is the set of stops that share one arc length (the ends of a

@@ -5,8 +5,9 @@
 // descent ends no worse by the model than the plain one, and strictly
 // better in least speed or in how much area is nearly as late as the
 // binding sample (that excess recomputed here from the samples). Moving
-// blocks of two columns ends lower than moving single columns, and a plain
-// descent after flattening lower than none.
+// blocks of two columns ends lower than moving single columns, a plain
+// descent after flattening lower than none, and shifting rows (lanes,
+// partial traversals' reaches) across the path lower than columns alone.
 
 #include "planner/internal/route_polish.h"
 
@@ -24,7 +25,8 @@ namespace {
 struct Polished {
   double before = 0, after = 0;
   Certainty gap_free = Certainty::undecided;
-  Route route;
+  Route route;        ///< with its edge extensions
+  Route start, raw;   ///< the beam's route, and the polished one, without
 };
 
 /// The beam's best route over `sc`, polished (with the gap check on a grid
@@ -46,6 +48,8 @@ std::optional<Polished> polish_best(const Scenario& sc, bool gap_check, const Po
   if (!polished) return std::nullopt;
   Polished out;
   out.route = finish(*polished);
+  out.start = found.front().route;
+  out.raw = *polished;
   out.before = evaluate_route(model, finish(found.front().route), sc.v_uav.convert_to<double>()).least_speed;
   out.after = evaluate_route(model, finish(*polished), sc.v_uav.convert_to<double>()).least_speed;
   const Corridor corridor(sc.path, sc.w);
@@ -98,9 +102,11 @@ TEST(RoutePolish, FlatteningEndsLexicographicallyBelowThePlainDescent) {
 // Shifting two adjacent columns together reaches routes that single-column
 // moves cannot: the polish with blocks of two ends lower by the model.
 TEST(RoutePolish, BlocksOfTwoColumnsEndBelowSingleColumnMoves) {
-  PolishOptions single;
+  // Without row moves: with them both descents end at the same route here.
+  PolishOptions single, blocks;
+  single.move_rows = blocks.move_rows = false;
   single.block_columns = 1;
-  const auto a = polish_best(half_turn(), true, single), b = polish_best(half_turn(), true);
+  const auto a = polish_best(half_turn(), true, single), b = polish_best(half_turn(), true, blocks);
   ASSERT_TRUE(a.has_value());
   ASSERT_TRUE(b.has_value());
   EXPECT_EQ(b->gap_free, Certainty::yes);
@@ -109,19 +115,49 @@ TEST(RoutePolish, BlocksOfTwoColumnsEndBelowSingleColumnMoves) {
 
 // Flattening opens moves for the binding sample that the plain descent
 // after it takes: with it the polish ends lower by the model.
+/// data/worst_single_arc.json: 143 deg of radius w/2.
+Scenario single_arc() {
+  return Scenario{"single arc",
+                  Path({0, 0}, {1, 0}, {ArcPiece{200, Turn::left, Rational(1), std::nullopt},
+                                        ArcPiece{200, Turn::left, Rational(1, 2), std::nullopt}}),
+                  400, 100, 5, 25};
+}
+
 TEST(RoutePolish, APlainDescentAfterFlatteningEndsLower) {
   PolishOptions without;
   without.passes_after_flattening = 0;
-  // data/worst_single_arc.json: 143 deg of radius w/2.
-  const Scenario sc{"single arc",
-                    Path({0, 0}, {1, 0}, {ArcPiece{200, Turn::left, Rational(1), std::nullopt},
-                                          ArcPiece{200, Turn::left, Rational(1, 2), std::nullopt}}),
-                    400, 100, 5, 25};
+  const Scenario sc = single_arc();
   const auto a = polish_best(sc, true, without, true), b = polish_best(sc, true, {}, true);
   ASSERT_TRUE(a.has_value());
   ASSERT_TRUE(b.has_value());
   EXPECT_EQ(b->gap_free, Certainty::yes);
   EXPECT_LT(b->after, a->after - 1e-9) << "without " << a->after << ", with " << b->after;
+}
+
+// The lanes of a lane block, and the inner ends of partial traversals,
+// shifted across the path: routes that column moves cannot reach. With row
+// moves the polish ends lower by the model, the exact plan still gap-free,
+// and no stop at an extreme offset moved off it.
+TEST(RoutePolish, ShiftingRowsEndsBelowColumnMovesAlone) {
+  PolishOptions columns_only;
+  columns_only.move_rows = false;
+  const Scenario sc = single_arc();
+  const auto a = polish_best(sc, true, columns_only, true), b = polish_best(sc, true, {}, true);
+  ASSERT_TRUE(a.has_value());
+  ASSERT_TRUE(b.has_value());
+  EXPECT_EQ(b->gap_free, Certainty::yes);
+  EXPECT_LT(b->after, a->after - 1e-9) << "columns only " << a->after << ", with rows " << b->after;
+  const Rational extreme = (sc.w - sc.f) / 2;
+  ASSERT_EQ(b->raw.stops.size(), b->start.stops.size());
+  bool shifted = false;
+  for (std::size_t i = 0; i < b->raw.stops.size(); ++i) {
+    const Rational& before = b->start.stops[i].offset;
+    if (before == extreme || before == -extreme) {
+      EXPECT_EQ(b->raw.stops[i].offset, before) << "stop " << i;
+    }
+    shifted = shifted || b->raw.stops[i].offset != before;
+  }
+  EXPECT_TRUE(shifted);
 }
 
 // The scoring grid (f/25) does not see every sliver a moved column opens;
