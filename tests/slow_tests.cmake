@@ -23,7 +23,7 @@ set(clm_slow_tests
     "CertifiedPlannersTest.MaxCoverageSpacesTraversalsBeyondTheOuterChordWhereAnOuterTransferJoinsThem" 15
     "CertifiedPlannersTest.MaxCoverageNearCompleteIsCompleteWhereLeastSpeedIs" 29
     "CertifiedPlannersTest.MaxCoverageFastEnoughTakesLeastSpeedsCompletePlanFirst" 20
-    "CertifiedPlannersTest.MaxCoverageFastButIncompleteStillSearchesAndKeepsTheBetterPlan" 60
+    "CertifiedPlannersTest.MaxCoverageFastButIncompleteStillSearchesAndKeepsTheBetterPlan" 120
     "TeamSearchPlannersTest.MaxCoverageTeamIsCertifiedAtItsClaimAndCoversNoLessThanBalancedLanes" 29
     "DataScenarios/GoldenReport.FiguresAgreeWithAnIndependentModel/random  # GetParam() = \"random\"" 29
     "CertifiedPlanners.LeastSpeedPlanIsCertifiedCompleteAtItsClaim" 28

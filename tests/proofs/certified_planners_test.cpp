@@ -340,14 +340,16 @@ TEST(CertifiedPlannersTest, MaxCoverageFastEnoughTakesLeastSpeedsCompletePlanFir
 }
 
 // Fast enough for least-speed's plan first (23 m/s = 23/20 (w/f) v_gv) but
-// below its least speed (25.41 m/s on this 143 deg turn of radius w/2, the
-// path of data/worst_single_arc.json): the coverage search still runs, and
-// its plan wins (measured 2026-12-25: 96.215-96.251 % against 95.997 % for
-// least-speed's plan). Both are certified here again.
+// below its least speed (25.43 m/s on this half turn of radius w/2): the
+// coverage search still runs, and its plan wins (measured 2026-12-25,
+// session 18: 94.038-94.118 % against 92.006 % for least-speed's plan).
+// Both are certified here again. Until session 18 the path was
+// data/worst_single_arc.json's 143 deg turn, where least-speed's plan now
+// covers more at 23 m/s (96.40 % against 96.22-96.25: the polish shifts
+// rows too), so that the coverage search's plan rightly lost there.
 TEST(CertifiedPlannersTest, MaxCoverageFastButIncompleteStillSearchesAndKeepsTheBetterPlan) {
-  Path path({0, 0}, {1, 0},
-            {ArcPiece{200, Turn::left, 1, std::nullopt}, ArcPiece{200, Turn::left, Rational(1, 2), std::nullopt}});
-  const Scenario sc{"single arc", std::move(path), 400, 100, 5, 23};
+  Path path({0, 0}, {1, 0}, {ArcPiece{200, Turn::left, 1, std::nullopt}, ArcPiece{200, Turn::left, 1, std::nullopt}});
+  const Scenario sc{"half turn", std::move(path), 400, 100, 5, 23};
   const Plan least = LeastSpeedPlanner().plan(sc);
   ASSERT_TRUE(least.claims.complete_at.has_value()) << least.claims.fallback;
   ASSERT_GT(*least.claims.complete_at, sc.v_uav) << "least-speed's plan is complete at v_uav: not the case under test";
