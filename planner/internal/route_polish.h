@@ -1,7 +1,7 @@
 #pragma once
 /// \file Search guidance only: a route found by the beam (route_search.h),
-/// its traversal positions moved a little at a time while the cover model
-/// prices it lower. The beam places each traversal by a few chord factors
+/// its traversal positions (and its lanes' offsets) moved a little at a time
+/// while the cover model prices it lower. The beam places each traversal by a few chord factors
 /// from the last one; between them lie routes that need less speed (on
 /// r200 the model's 23.89 m/s became 23.41, certified 23.86 -> 23.53). What
 /// comes out is a candidate like any other: the certified planners verify
@@ -62,7 +62,9 @@ struct PolishOptions {
 /// moves by the first step (either way) that lowers `model`'s least speed
 /// of finish(route), stays between its neighbouring columns and passes the
 /// gap check: finish(route) leaves no sample of `checker` uncovered within
-/// f of the moved columns' old and new positions.
+/// f of the moved columns' old and new positions. With `move_rows`, each
+/// pass then shifts each row (stops in a row at one inner offset) across
+/// the path the same way, checked also to thin the coverage nowhere.
 /// The scoring grid (f/25) misses slivers a moved traversal opens: on r200
 /// a strip 1 m wide along the start line and 0.5 m slivers on the outer
 /// edge, which the exact verifier then rejected; a checker on a grid of
