@@ -113,8 +113,6 @@ TEST(RoutePolish, BlocksOfTwoColumnsEndBelowSingleColumnMoves) {
   EXPECT_LT(b->after, a->after - 1e-9) << "single columns " << a->after << ", blocks " << b->after;
 }
 
-// Flattening opens moves for the binding sample that the plain descent
-// after it takes: with it the polish ends lower by the model.
 /// data/worst_single_arc.json: 143 deg of radius w/2.
 Scenario single_arc() {
   return Scenario{"single arc",
@@ -123,6 +121,8 @@ Scenario single_arc() {
                   400, 100, 5, 25};
 }
 
+// Flattening opens moves for the binding sample that the plain descent
+// after it takes: with it the polish ends lower by the model.
 TEST(RoutePolish, APlainDescentAfterFlatteningEndsLower) {
   PolishOptions without;
   without.passes_after_flattening = 0;
