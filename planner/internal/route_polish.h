@@ -1,8 +1,9 @@
 #pragma once
 /// \file Search guidance only: a route found by the beam (route_search.h),
-/// its traversal positions (and its lanes' offsets) moved a little at a time
-/// while the cover model prices it lower. The beam places each traversal by a few chord factors
-/// from the last one; between them lie routes that need less speed (on
+/// its traversal positions (and its lanes' offsets) moved a little at a
+/// time while the cover model prices it lower. The beam places each
+/// traversal by a few chord factors from the last one; between them lie
+/// routes that need less speed (on
 /// r200 the model's 23.89 m/s became 23.41, certified 23.86 -> 23.53). What
 /// comes out is a candidate like any other: the certified planners verify
 /// it exactly. Each move is priced from the model's state before the first
