@@ -141,11 +141,14 @@ std::optional<Route> polish_route(const CoverModel& model, const CoverModel* che
   // The gap check between arc lengths a and b: a move changes coverage
   // within f of the column's old and new positions only (its traversal, the
   // ends of the moves along the path that meet it, the edge extensions).
-  const auto gap_free = [&](const Route& r, double a, double b) {
-    if (checker == nullptr) return true;
+  const auto stations = [&](double a, double b) {
     const double hs = checker->station_spacing();
-    return checker->covers_stations(float_legs(checker->path(), finish(r)), static_cast<std::size_t>(std::max(0.0, a) / hs),
-                                    static_cast<std::size_t>(std::max(0.0, b) / hs) + 1);
+    return std::pair{static_cast<std::size_t>(std::max(0.0, a) / hs), static_cast<std::size_t>(std::max(0.0, b) / hs) + 1};
+  };
+  const auto checker_legs = [&](const Route& r) { return float_legs(checker->path(), finish(r)); };
+  const auto gap_free = [&](const std::vector<FloatLeg>& legs, double a, double b) {
+    const auto [first, last] = stations(a, b);
+    return checker->covers_stations(legs, first, last);
   };
   // A row's shift moves the edge of the band its move along maps; where that
   // edge met other footprints, a sliver narrower than the gap check's grid
@@ -154,13 +157,9 @@ std::optional<Route> polish_route(const CoverModel& model, const CoverModel* che
   // wide). So a row move must also thin the coverage nowhere: no sample
   // that footprints shrunk by the grid's spacing on each side covered
   // before may be left uncovered by them after.
-  const auto thins = [&](const Route& before, const Route& after, double a, double b) {
-    if (checker == nullptr) return false;
-    const double hs = checker->station_spacing();
-    const auto first = static_cast<std::size_t>(std::max(0.0, a) / hs), last = static_cast<std::size_t>(std::max(0.0, b) / hs) + 1;
-    const auto was = checker->thinly_covered(float_legs(checker->path(), finish(before)), first, last, hs);
-    const auto now = checker->thinly_covered(float_legs(checker->path(), finish(after)), first, last, hs);
-    return !std::includes(was.begin(), was.end(), now.begin(), now.end());
+  const auto thinly_covered = [&](const std::vector<FloatLeg>& legs, double a, double b) {
+    const auto [first, last] = stations(a, b);
+    return checker->thinly_covered(legs, first, last, checker->station_spacing());
   };
   Route polished = route;
   IncrementalScore::Figures best = original;
@@ -191,7 +190,8 @@ std::optional<Route> polish_route(const CoverModel& model, const CoverModel* che
         placed[j] = stop.s;
       }
       const double a = std::min(columns[c], placed.front()) - f, b = std::max(columns[e], placed.back()) + f;
-      if (!better(score.price(trial, flatten)) || !gap_free(trial, a, b)) continue;
+      if (!better(score.price(trial, flatten))) continue;
+      if (checker != nullptr && !gap_free(checker_legs(trial), a, b)) continue;
       polished = std::move(trial);
       best = score.reset(polished);
       return placed;
@@ -205,6 +205,7 @@ std::optional<Route> polish_route(const CoverModel& model, const CoverModel* che
   const auto move_row = [&](std::size_t first, std::size_t last, const auto& better, bool flatten) {
     const auto& stops = polished.stops;
     const Rational& offset = stops[first].offset;
+    std::optional<std::vector<std::size_t>> was_thin;
     for (std::size_t k = 0; k < 2 * options.steps.size(); ++k) {
       const Rational step = scenario.f / Rational(static_cast<long>(std::lround(1 / options.steps[k / 2])));
       const Rational shifted = k % 2 == 0 ? Rational(offset + step) : Rational(offset - step);
@@ -218,7 +219,17 @@ std::optional<Route> polish_route(const CoverModel& model, const CoverModel* che
         trial.stops[i].offset = shifted;
         a = std::min(a, stops[i].s), b = std::max(b, stops[i].s);
       }
-      if (!better(score.price(trial, flatten)) || !gap_free(trial, a - f, b + f) || thins(polished, trial, a - f, b + f)) continue;
+      a -= f, b += f;
+      if (!better(score.price(trial, flatten))) continue;
+      if (checker != nullptr) {
+        const std::vector<FloatLeg> legs = checker_legs(trial);
+        if (!gap_free(legs, a, b)) continue;
+        // The thin samples before the move, once per row (a window of f
+        // either side of the row's stops, whichever the step).
+        if (!was_thin) was_thin = thinly_covered(checker_legs(polished), a, b);
+        const auto now_thin = thinly_covered(legs, a, b);
+        if (!std::includes(was_thin->begin(), was_thin->end(), now_thin.begin(), now_thin.end())) continue;
+      }
       polished = std::move(trial);
       best = score.reset(polished);
       return true;
