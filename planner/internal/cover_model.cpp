@@ -88,6 +88,7 @@ CoverState CoverModel::empty_state() const {
 void CoverModel::append(CoverState& state, const FloatLeg& leg) const {
   if (leg.length <= 0) return;
   const auto box = swath_bounds(leg, f_, 0);
+  const LegCoverTest cover(leg, f_);
   const bool first = !state.started;
   state.started = true;
   for (const std::size_t cell : cells_near(box)) {
@@ -99,7 +100,7 @@ void CoverModel::append(CoverState& state, const FloatLeg& leg) const {
         state.distance[k] = 0;
         continue;
       }
-      if (const auto q = first_cover_distance(leg, f_, p)) state.distance[k] = state.flown + *q;
+      if (const auto q = cover(p)) state.distance[k] = state.flown + *q;
     }
   }
   state.flown += leg.length;
@@ -113,6 +114,7 @@ std::vector<std::pair<std::size_t, float>> CoverModel::newly_covered(const Cover
   for (const auto& leg : legs) {
     if (leg.length <= 0) continue;
     const auto box = swath_bounds(leg, f_, 0);
+    const LegCoverTest cover(leg, f_);
     const bool first = !started;
     started = true;
     for (const std::size_t cell : cells_near(box)) {
@@ -124,7 +126,7 @@ std::vector<std::pair<std::size_t, float>> CoverModel::newly_covered(const Cover
         if (first && start_square_contains(leg, f_, p)) {
           q = -flown;  // distance 0
         } else {
-          q = first_cover_distance(leg, f_, p);
+          q = cover(p);
         }
         if (q) {
           scratch_[k] = 1;
@@ -148,6 +150,7 @@ std::size_t CoverModel::mark_covered(const std::vector<FloatLeg>& legs, std::siz
   for (const auto& leg : legs) {
     if (leg.length <= 0) continue;
     const auto swath = swath_bounds(leg, side, 0);
+    const LegCoverTest cover(leg, side);
     const std::array<double, 4> box{std::max(swath[0], window[0]), std::max(swath[1], window[1]), std::min(swath[2], window[2]),
                                     std::min(swath[3], window[3])};
     if (box[0] > box[2] || box[1] > box[3]) continue;
@@ -156,7 +159,7 @@ std::size_t CoverModel::mark_covered(const std::vector<FloatLeg>& legs, std::siz
         if (k < begin || k >= end || scratch_[k]) continue;
         const XY& p = samples_[k].point;
         if (p.x < box[0] || p.x > box[2] || p.y < box[1] || p.y > box[3]) continue;
-        if (first_cover_distance(leg, side, p)) scratch_[k] = 1, ++covered;
+        if (cover(p)) scratch_[k] = 1, ++covered;
       }
     }
   }

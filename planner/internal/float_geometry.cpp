@@ -141,16 +141,15 @@ std::array<double, 4> swath_bounds(const FloatLeg& leg, double f, double margin)
   return {lx - reach, ly - reach, hx + reach, hy + reach};
 }
 
-std::optional<double> first_cover_distance(const FloatLeg& leg, double f, const XY& p) {
-  const double h = f / 2;
-  if (!leg.arc) {
-    if (leg.length <= 0) return std::nullopt;
-    const double ux = (leg.to.x - leg.from.x) / leg.length, uy = (leg.to.y - leg.from.y) / leg.length;
-    const double dx = p.x - leg.from.x, dy = p.y - leg.from.y;
-    const double along = dx * ux + dy * uy, across = -dx * uy + dy * ux;
-    if (std::abs(across) > h || along < -h || along - h > leg.length) return std::nullopt;
-    return std::max(0.0, along - h);
-  }
+std::optional<double> first_cover_distance(const FloatLeg& leg, double f, const XY& p) { return LegCoverTest(leg, f)(p); }
+
+LegCoverTest::LegCoverTest(const FloatLeg& leg, double f) : leg_(leg), h_(f / 2) {
+  if (!leg.arc && leg.length > 0) ux_ = (leg.to.x - leg.from.x) / leg.length, uy_ = (leg.to.y - leg.from.y) / leg.length;
+}
+
+std::optional<double> LegCoverTest::arc_distance(const XY& p) const {
+  const FloatLeg& leg = leg_;
+  const double h = h_;
   // The square centred at polar angle psi covers p = c + r (cos phi, sin phi)
   // when |r sin(phi - psi)| <= h and rho - h <= r cos(phi - psi) <= rho + h:
   // for rho >= h that is a3 <= |phi - psi| <= m with m = min(asin(h/r),

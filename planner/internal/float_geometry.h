@@ -7,7 +7,9 @@
 #include "planner/plan.h"
 #include "planner/scenario.h"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -76,6 +78,30 @@ std::array<double, 4> swath_bounds(const FloatLeg& leg, double f, double margin)
 /// Distance flown along the leg until the footprint (side f, sides along
 /// and across the direction of travel) first contains p, if it ever does.
 std::optional<double> first_cover_distance(const FloatLeg& leg, double f, const XY& p);
+
+/// first_cover_distance of one leg for many points: what depends on the leg
+/// alone is computed once, and the test of a line leg (most legs) is inline.
+/// Half of the least-speed search's time went to that test, called for each
+/// sample near each leg (random: 34 % in it, 16 % more in its trigonometry).
+class LegCoverTest {
+ public:
+  LegCoverTest(const FloatLeg& leg, double f);
+  std::optional<double> operator()(const XY& p) const {
+    if (leg_.arc) return arc_distance(p);
+    if (leg_.length <= 0) return std::nullopt;
+    const double dx = p.x - leg_.from.x, dy = p.y - leg_.from.y;
+    const double along = dx * ux_ + dy * uy_, across = -dx * uy_ + dy * ux_;
+    if (std::abs(across) > h_ || along < -h_ || along - h_ > leg_.length) return std::nullopt;
+    return std::max(0.0, along - h_);
+  }
+
+ private:
+  std::optional<double> arc_distance(const XY& p) const;
+
+  FloatLeg leg_;
+  double h_;
+  double ux_ = 0, uy_ = 0;  // lines: unit direction
+};
 
 /// Does the footprint at the leg's start contain p?
 bool start_square_contains(const FloatLeg& leg, double f, const XY& p);
