@@ -235,7 +235,9 @@ PlanSearchResult run_search(const Scenario& scenario, approx::SearchObjective ob
       // blocks', and without the plain descent after flattening: a second
       // polish would cost 40-60 s, that descent random 92 -> 124 s for the
       // same plan.
+      // The first (with blocks) also shifts suffixes (route_polish.h).
       std::vector<approx::PolishOptions> polishes(1);
+      polishes.front().move_suffixes = true;
       if (&scoring == &coarse) {
         polishes.front().passes_after_flattening = 0;
       } else {

@@ -33,7 +33,8 @@ set(clm_slow_tests
     "RoutePolish.NeedsLessSpeedByTheModelAndLeavesNoGap" 15
     "RoutePolish.BlocksOfTwoColumnsEndBelowSingleColumnMoves" 15
     "RoutePolish.FlatteningEndsLexicographicallyBelowThePlainDescent" 15
-    "RoutePolish.APlainDescentAfterFlatteningEndsLower" 10)
+    "RoutePolish.APlainDescentAfterFlatteningEndsLower" 10
+    "RoutePolish.ShiftingSuffixesEndsBelowBlockMovesAlone" 25)
 list(LENGTH clm_slow_tests count)
 math(EXPR last "${count} - 1")
 foreach(i RANGE 0 ${last} 2)

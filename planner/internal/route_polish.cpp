@@ -169,10 +169,11 @@ std::optional<Route> polish_route(const CoverModel& model, const CoverModel* che
   // between the columns beside them: polished, best and score follow. Their
   // new arc lengths, or nothing.
   const auto move_block = [&](const std::vector<double>& columns, std::size_t c, std::size_t width, const auto& better,
-                              bool flatten) -> std::optional<std::vector<double>> {
+                              bool flatten, bool forward_only = false) -> std::optional<std::vector<double>> {
     const std::size_t e = c + width - 1;
     const double lo = c > 0 ? columns[c - 1] : 0.0, hi = e + 1 < columns.size() ? columns[e + 1] : d;
     for (std::size_t k = 0; k < 2 * options.steps.size(); ++k) {
+      if (forward_only && k > 0) break;
       const double delta = (k % 2 == 0 ? 1 : -1) * options.steps[k / 2] * f;
       if (columns[c] + delta <= lo + tolerance::kSearchPositionMeters || columns[e] + delta >= hi - tolerance::kSearchPositionMeters) {
         continue;
@@ -251,6 +252,14 @@ std::optional<Route> polish_route(const CoverModel& model, const CoverModel* che
       for (std::size_t width = 1; width <= widths; ++width) {
         for (std::size_t c = 0; c + width <= columns.size(); ++c) {
           const auto placed = move_block(columns, c, width, better, flatten);
+          if (!placed) continue;
+          std::copy(placed->begin(), placed->end(), columns.begin() + static_cast<std::ptrdiff_t>(c));
+          improved = changed = true;
+        }
+      }
+      if (options.move_suffixes) {
+        for (std::size_t c = 1; c + options.block_columns + 1 < columns.size(); ++c) {
+          const auto placed = move_block(columns, c, columns.size() - 1 - c, better, flatten, true);
           if (!placed) continue;
           std::copy(placed->begin(), placed->end(), columns.begin() + static_cast<std::ptrdiff_t>(c));
           improved = changed = true;

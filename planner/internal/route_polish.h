@@ -55,6 +55,23 @@ struct PolishOptions {
   /// a lane, the transfer between partial traversals) across the path by
   /// the same steps.
   bool move_rows = true;
+  /// Each pass also shifts each suffix of columns (all from one column to
+  /// the last but one) forward by the first step. That widens one gap and
+  /// moves every later traversal ahead at the same flight: a sample mapped
+  /// at D and due at e is then mapped at D + delta and due at e + delta /
+  /// v_gv, later relative to its deadline only where D / e < v_gv. After
+  /// the binding sample the beam keeps whichever of equally scored
+  /// continuations comes first, the tightest spacing (random's radius-500
+  /// arc at 71.5 m where 83 m is gap-free); no move of one or two columns
+  /// widens those gaps, a suffix shift does. Forward by the first step
+  /// only: backward raises the later ratios, and all three steps gave
+  /// random the same figure (24.033 m/s) in 152 s against 110. The gap
+  /// check covers the whole suffix, but no thin-coverage guard: with one
+  /// over the widened gap random ends at 24.297 m/s, over the whole suffix
+  /// at 24.414 in 178 s (it rejects nearly every shift); the slivers below
+  /// the grid a shift can open are the certifier's (its gap repair, then
+  /// the verifier).
+  bool move_suffixes = false;
 };
 
 /// A column is the set of stops that share one arc length (the ends of a
@@ -65,7 +82,9 @@ struct PolishOptions {
 /// gap check: finish(route) leaves no sample of `checker` uncovered within
 /// f of the moved columns' old and new positions. With `move_rows`, each
 /// pass then shifts each row (stops in a row at one inner offset) across
-/// the path the same way, checked also to thin the coverage nowhere.
+/// the path the same way, checked also to thin the coverage nowhere; with
+/// `move_suffixes`, it shifts each suffix of columns forward (gap check
+/// over the whole suffix).
 /// The scoring grid (f/25) misses slivers a moved traversal opens: on r200
 /// a strip 1 m wide along the start line and 0.5 m slivers on the outer
 /// edge, which the exact verifier then rejected; a checker on a grid of

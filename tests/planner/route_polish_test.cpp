@@ -6,8 +6,9 @@
 // better in least speed or in how much area is nearly as late as the
 // binding sample (that excess recomputed here from the samples). Moving
 // blocks of two columns ends lower than moving single columns, a plain
-// descent after flattening lower than none, and shifting rows (lanes,
-// partial traversals' reaches) across the path lower than columns alone.
+// descent after flattening lower than none, shifting rows (lanes, partial
+// traversals' reaches) across the path lower than columns alone, and
+// shifting suffixes of columns forward lower than without.
 
 #include "planner/internal/route_polish.h"
 
@@ -158,6 +159,26 @@ TEST(RoutePolish, ShiftingRowsEndsBelowColumnMovesAlone) {
     shifted = shifted || b->raw.stops[i].offset != before;
   }
   EXPECT_TRUE(shifted);
+}
+
+// A suffix of columns shifted forward together widens one gap and moves
+// every later traversal ahead of its deadline at the same flight, which no
+// move of one or two columns does: with suffix moves the polish ends lower
+// by the model. Checked by the gap check on its grid alone, it can leave
+// slivers narrower than that grid; here the exact verifier's gaps are such
+// slivers (their area below a strip of the check's spacing along 2 f),
+// which the certified planners' gap repair then closes or rejects.
+TEST(RoutePolish, ShiftingSuffixesEndsBelowBlockMovesAlone) {
+  PolishOptions without, with;
+  with.move_suffixes = true;
+  const Scenario sc = half_turn();
+  const auto a = polish_best(sc, true, without), b = polish_best(sc, true, with);
+  ASSERT_TRUE(a.has_value());
+  ASSERT_TRUE(b.has_value());
+  EXPECT_LT(b->after, a->after - 1e-9) << "without " << a->after << ", with " << b->after;
+  const Corridor corridor(sc.path, sc.w);
+  const SpatialResult spatial = verify_spatial(corridor, exact_plan(sc.path, b->route, "test"), sc.f);
+  EXPECT_LT(spatial.gap_area.hi_rational(), Rational(1, 2) * 2 * sc.f);
 }
 
 // The scoring grid (f/25) does not see every sliver a moved column opens;
