@@ -45,7 +45,9 @@ using SpurAllowed = std::function<bool(std::size_t leg, double along, double rea
 enum class SpurShapes { straight, also_along_arcs };
 
 /// The plan with one spur toward `point` (the spur add_spurs_toward would
-/// fly), from the nearest leg among those whose foot `allowed` admits;
+/// fly, but that a point up to f/2 - f/1000 past a line's end, not f/2 -
+/// f/50, counts as beside it and gets a spur along the normal), from the
+/// nearest leg among those whose foot `allowed` admits;
 /// nullopt when none passes within f / 2 + f / 4 of it. With
 /// `also_along_arcs` a point past an arc's end may also get a spur that
 /// flies on along the arc's circle and back, the tip (an exact rational

@@ -240,5 +240,33 @@ TEST(GapSpurs, TakeTheNearestAdmittedLegForALatePoint) {
   EXPECT_FALSE(add_spur_toward(plan, f, x, margin, [](std::size_t, double, double) { return false; }));
 }
 
+// A late point at a corner of a lane's end square, 49.8 m past the end
+// and 0.02 m beyond its side (random's corridor edge beside a traversal
+// there): a late spur leaves along the normal, 0.02 m + the margin, its
+// tip's square holding the point 0.2 m in from its side; the gap repair
+// keeps f/50 of side to spare and flies straight toward it, 21 m (on
+// random that spur cost more than it gained: 24.033 against 24.004 m/s).
+TEST(GapSpurs, ALatePointAtAnEndSquaresCornerGetsASpurAlongTheNormal) {
+  const Rational f = 100, margin = f / 50;
+  const Plan plan = plan_of({LineLeg{{50, 50}, {150, 50}}});
+  const Point2 x{Rational(1998, 10), Rational(10002, 100)};
+  const SpurAllowed any = [](std::size_t, double, double) { return true; };
+  const auto late = add_spur_toward(plan, f, x, margin, any);
+  ASSERT_TRUE(late);
+  ASSERT_EQ(late->legs.size(), 3u);
+  const auto& spur = std::get<LineLeg>(late->legs[1]);
+  // Along the normal from the end: 0.02 m + the margin, rounded up to 1 cm
+  // (from doubles, so 2.02 or 2.03).
+  EXPECT_EQ(spur.from, (Point2{150, 50}));
+  EXPECT_EQ(spur.to.x, 150);
+  EXPECT_GE(spur.to.y, 50 + Rational(2, 100) + margin);
+  EXPECT_LE(spur.to.y, 50 + Rational(3, 100) + margin);
+  EXPECT_LE(abs(x.x - spur.to.x), f / 2);
+  EXPECT_LE(abs(x.y - spur.to.y), f / 2);
+  const auto straight = spur_reach(plan, f, x, margin);
+  ASSERT_TRUE(straight);
+  EXPECT_GT(*straight, 20);
+}
+
 }  // namespace
 }  // namespace clm
