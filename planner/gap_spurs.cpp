@@ -191,10 +191,10 @@ std::optional<std::pair<std::size_t, Spur>> spur_of(const Plan& plan, const Rati
       // traversal's end got a spur straight toward it (32.5 m, tilted) once
       // its margin reached 12 m, where one along the normal was due. A late
       // spur (one the caller admits by `allowed`) keeps only f/1000 to
-      // spare: on random a late point 49.8 m past a lane's end, at the
-      // corridor's edge, otherwise got a spur straight toward it, 21 m,
-      // that delayed everything after it more than it gained (24.033
-      // against 24.004 m/s); the verifier checks the tip's square anyway.
+      // spare: on random a late point at the corridor's edge, 49.8 m past
+      // a traversal's end, otherwise got a spur straight toward it, about
+      // 22.6 m, that delayed everything after it more than it gained
+      // (24.033 against 24.004 m/s); the verifier checks the tip's square.
       const double slack = allowed ? to_double(f) / 1000 : std::min(to_double(margin), to_double(f) / 50);
       foot = foot_on(*line, x, half - slack);
       if (foot) along = along_of(*line, foot->at);

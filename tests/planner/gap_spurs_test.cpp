@@ -244,7 +244,7 @@ TEST(GapSpurs, TakeTheNearestAdmittedLegForALatePoint) {
 // and 0.02 m beyond its side (random's corridor edge beside a traversal
 // there): a late spur leaves along the normal, 0.02 m + the margin, its
 // tip's square holding the point 0.2 m in from its side; the gap repair
-// keeps f/50 of side to spare and flies straight toward it, 21 m (on
+// keeps f/50 of side to spare and flies straight toward it, 22.6 m (on
 // random that spur cost more than it gained: 24.033 against 24.004 m/s).
 TEST(GapSpurs, ALatePointAtAnEndSquaresCornerGetsASpurAlongTheNormal) {
   const Rational f = 100, margin = f / 50;
